@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+
+project(vtkShading VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(VTKSHADING_BUILD_TESTING "Build the tests" ON)
+option(VTKSHADING_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(VTKSHADING_BUILD_EXAMPLES "Build the examples and the study" ON)
+set(VTKSHADING_SANITIZE "" CACHE STRING "Sanitizers to build with (e.g. address,undefined)")
+
+if (VTKSHADING_SANITIZE)
+  add_compile_options(-fsanitize=${VTKSHADING_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${VTKSHADING_SANITIZE})
+endif ()
+
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+  CommonSystem)
+
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module"
+  REQUEST_MODULES vtkShading::Shading
+  PROVIDES_MODULES _vtkshading_modules
+  ENABLE_TESTS OFF)
+
+# The module is described by the top-level vtk.module; its library is declared in
+# Filters/CMakeLists.txt (vtk_module_build adds a module's directory as a subdirectory, which the
+# top level cannot be).
+set_property(GLOBAL PROPERTY "_vtk_module_vtkShading::Shading_file"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module")
+vtk_module_build(
+  MODULES ${_vtkshading_modules}
+  PACKAGE vtkShading
+  INSTALL_EXPORT vtkShading
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkShading"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/vtkShading"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "1")
+
+# The package users find with find_package(vtkShading).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/CMake/vtkShadingConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/vtkShadingConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/vtkShadingConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/vtkShadingConfig.cmake"
+  "${CMAKE_BINARY_DIR}/vtkShadingConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading")
+install(FILES Testing/Data/bunny.ply DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
+
+set(VTKSHADING_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
+
+if (VTKSHADING_BUILD_EXAMPLES)
+  add_subdirectory(Examples)
+endif ()
+
+if (VTKSHADING_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

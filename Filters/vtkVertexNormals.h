@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkVertexNormals
+ * @brief   Vertex normals from face normals with a choice of weighting.
+ *
+ * vtkVertexNormals computes one unit normal per point of a polygonal mesh as the normalised,
+ * weighted sum of the normals of the faces around it:
+ *
+ * - Uniform: unit face normals averaged, N_v = sum N_i / |sum N_i|;
+ * - Area (default): weight proportional to the face area;
+ * - Angle: weight equal to the face's angle at the vertex (Thuermer & Wuethrich);
+ * - Max: Max's 1999 weights, (a x b)/(|a|^2 |b|^2) per corner, exact on spheres.
+ *
+ * The output is the input geometry, with its point and cell data passed through, plus a float
+ * point array "Normals" set as the active normals. With ComputeCellNormals on, the unit face
+ * normals are added as active cell normals as well (vertex and line cells get (0,0,0)).
+ *
+ * Triangles, polygons (Newell's normal) and triangle strips contribute. Vertex and line cells are
+ * passed through and ignored for normals, with one warning per filter. Points may be float or
+ * double; differences are taken in the input's precision so huge offsets stay exact.
+ *
+ * A point that has no usable normal (unreferenced, touched only by degenerate faces, or whose
+ * contributions cancel) gets FallbackNormal, (0,0,1) by default, and is counted in
+ * GetNumberOfFallbackNormals(). No output component is ever NaN or Inf.
+ *
+ * The filter runs in parallel with vtkSMPTools and its output is bitwise identical for any number
+ * of threads: each point owns its sum, which is accumulated in cell order whatever the
+ * partitioning. Topology analysis is cached while the cells are unchanged, so animated points
+ * re-run faster.
+ *
+ * Bad input (NaN or Inf points, out-of-range point ids, no points or no faces) reports a
+ * vtkErrorMacro and produces an empty output.
+ *
+ * The arithmetic lives in the VTK-free header vtkShadingNormalsCore.h.
+ */
+#ifndef vtkVertexNormals_h
+#define vtkVertexNormals_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkShadingModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class VTKSHADING_EXPORT vtkVertexNormals : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkVertexNormals* New();
+  vtkTypeMacro(vtkVertexNormals, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum WeightingType
+  {
+    UNIFORM = 0,
+    AREA = 1,
+    ANGLE = 2,
+    MAX = 3
+  };
+
+  ///@{
+  /**
+   * How face normals are weighted at a vertex. Default AREA.
+   */
+  vtkSetClampMacro(Weighting, int, UNIFORM, MAX);
+  vtkGetMacro(Weighting, int);
+  void SetWeightingToUniform() { this->SetWeighting(UNIFORM); }
+  void SetWeightingToArea() { this->SetWeighting(AREA); }
+  void SetWeightingToAngle() { this->SetWeighting(ANGLE); }
+  void SetWeightingToMax() { this->SetWeighting(MAX); }
+  const char* GetWeightingAsString();
+  static const char* GetWeightingAsString(int weighting);
+  ///@}
+
+  ///@{
+  /**
+   * Also output the unit face normals as active cell normals. Default off.
+   */
+  vtkSetMacro(ComputeCellNormals, bool);
+  vtkGetMacro(ComputeCellNormals, bool);
+  vtkBooleanMacro(ComputeCellNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The normal given to a point (or degenerate cell) with no usable normal. It is normalised when
+   * set; a zero or non-finite vector is rejected with an error. Default (0,0,1).
+   */
+  void SetFallbackNormal(double x, double y, double z);
+  void SetFallbackNormal(const double n[3]) { this->SetFallbackNormal(n[0], n[1], n[2]); }
+  vtkGetVector3Macro(FallbackNormal, double);
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last execution.
+   */
+  vtkGetMacro(NumberOfFallbackNormals, vtkIdType);
+  vtkGetMacro(NumberOfDegenerateCells, vtkIdType);
+  /// Number of times the topology analysis ran (it is cached while the cells are unchanged).
+  vtkGetMacro(NumberOfTopologyBuilds, vtkIdType);
+  ///@}
+
+protected:
+  vtkVertexNormals();
+  ~vtkVertexNormals() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Weighting = AREA;
+  bool ComputeCellNormals = false;
+  double FallbackNormal[3] = { 0.0, 0.0, 1.0 };
+  vtkIdType NumberOfFallbackNormals = 0;
+  vtkIdType NumberOfDegenerateCells = 0;
+  vtkIdType NumberOfTopologyBuilds = 0;
+  bool WarnedAboutVertsAndLines = false;
+
+private:
+  vtkVertexNormals(const vtkVertexNormals&) = delete;
+  void operator=(const vtkVertexNormals&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

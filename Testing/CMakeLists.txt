@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersGeneral FiltersSources FiltersModeling IOPLY
+  CommonTransforms)
+
+add_library(vtkshading_testcommon INTERFACE)
+target_include_directories(vtkshading_testcommon INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_compile_definitions(vtkshading_testcommon INTERFACE
+  VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}")
+
+set(_vtkshading_unit_tests
+  TestNormalsCore
+  TestVertexNormals
+  TestVertexNormalsHardCases)
+foreach (_test IN LISTS _vtkshading_unit_tests)
+  add_executable(${_test} Cxx/${_test}.cxx)
+  target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon
+    GTest::gtest_main VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::CommonTransforms VTK::FiltersGeneral)
+  target_compile_options(${_test} PRIVATE -ffp-contract=off)
+  add_test(NAME ${_test} COMMAND ${_test})
+  set_tests_properties(${_test} PROPERTIES LABELS "unit")
+endforeach ()
+
+if (VTKSHADING_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit tests of the VTK-free normals core (vtkShadingNormalsCore.h).
+#include "vtkShadingNormalsCore.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace vtkShadingCore;
+
+namespace
+{
+Vec3<double> Unit(const Vec3<double>& v)
+{
+  const double l = std::sqrt(Dot(v, v));
+  return { v.x / l, v.y / l, v.z / l };
+}
+// Exact-enough normal of the triangle as stored, in long double.
+Vec3<double> StoredNormal(const Vec3<double>& p0, const Vec3<double>& p1, const Vec3<double>& p2)
+{
+  const long double ax = (long double)p1.x - p0.x, ay = (long double)p1.y - p0.y,
+                    az = (long double)p1.z - p0.z;
+  const long double bx = (long double)p2.x - p0.x, by = (long double)p2.y - p0.y,
+                    bz = (long double)p2.z - p0.z;
+  const long double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  const long double l = std::sqrt(cx * cx + cy * cy + cz * cz);
+  return { static_cast<double>(cx / l), static_cast<double>(cy / l), static_cast<double>(cz / l) };
+}
+double AngleBetween(const Vec3<float>& a, const Vec3<double>& b)
+{
+  const Vec3<double> ad = Cast<double>(a);
+  const Vec3<double> c = Cross(ad, b);
+  return std::atan2(std::sqrt(Dot(c, c)), Dot(ad, b));
+}
+template <typename T>
+void Corners(NormalWeighting w, const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2,
+  Vec3<float> out[3], bool* ok)
+{
+  *ok = TriangleCorners(w, p0, p1, p2, 1.0f, out);
+}
+const NormalWeighting kAll[] = { NormalWeighting::Uniform, NormalWeighting::Area,
+  NormalWeighting::Angle, NormalWeighting::Max };
+}
+
+TEST(NormalsCore, AtanPolynomialMatchesLibm)
+{
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i)
+  {
+    const float y = static_cast<float>(i) / 200000.0f;
+    for (float x : { 1.0f, -1.0f, 0.25f, -0.25f, 3.0f })
+    {
+      const double ref = std::atan2(static_cast<double>(y), static_cast<double>(x));
+      worst = std::max(worst, std::fabs(Atan2NonNegative(y, x) - ref));
+    }
+  }
+  EXPECT_LT(worst, 3e-7);
+  EXPECT_EQ(Atan2NonNegative(0.0f, 0.0f), 0.0f);
+  EXPECT_NEAR(Atan2NonNegative(1.0f, 0.0f), 1.5707963, 2e-7);
+  EXPECT_NEAR(Atan2NonNegative(0.0f, -1.0f), 3.1415927, 3e-7);
+}
+
+TEST(NormalsCore, TriangleWeightsFollowTheirDefinitions)
+{
+  // Right triangle with legs 2 (x) and 1 (y) in the z = 0 plane.
+  const Vec3<double> p0{ 0, 0, 0 }, p1{ 2, 0, 0 }, p2{ 0, 1, 0 };
+  Vec3<float> c[3];
+  bool ok;
+  Corners(NormalWeighting::Uniform, p0, p1, p2, c, &ok);
+  ASSERT_TRUE(ok);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_FLOAT_EQ(c[k].z, 1.0f);
+    EXPECT_FLOAT_EQ(c[k].x, 0.0f);
+  }
+  Corners(NormalWeighting::Area, p0, p1, p2, c, &ok);
+  ASSERT_TRUE(ok);
+  EXPECT_FLOAT_EQ(c[0].z, 1.0f); // area = 2 * 1 / 2
+  Corners(NormalWeighting::Angle, p0, p1, p2, c, &ok);
+  ASSERT_TRUE(ok);
+  EXPECT_NEAR(c[0].z, 3.14159265 / 2, 3e-7);
+  EXPECT_NEAR(c[1].z, std::atan2(1.0, 2.0), 3e-7);
+  EXPECT_NEAR(c[2].z, std::atan2(2.0, 1.0), 3e-7);
+  EXPECT_NEAR(c[0].z + c[1].z + c[2].z, 3.14159265, 5e-7);
+  Corners(NormalWeighting::Max, p0, p1, p2, c, &ok);
+  ASSERT_TRUE(ok);
+  // |a x b| / (|a|^2 |b|^2) = sin(angle) / (|a| |b|).
+  const double l01 = 4, l02 = 1, l12 = 5, cz = 2;
+  EXPECT_FLOAT_EQ(c[0].z, static_cast<float>(cz / (l01 * l02)));
+  EXPECT_FLOAT_EQ(c[1].z, static_cast<float>(cz / (l01 * l12)));
+  EXPECT_FLOAT_EQ(c[2].z, static_cast<float>(cz / (l02 * l12)));
+}
+
+TEST(NormalsCore, DegenerateTrianglesContributeNothing)
+{
+  Vec3<float> c[3];
+  bool ok = true;
+  for (NormalWeighting w : kAll)
+  {
+    // Collinear points, a repeated point, and all three equal.
+    Corners(w, Vec3<double>{ 0, 0, 0 }, Vec3<double>{ 1, 1, 1 }, Vec3<double>{ 2, 2, 2 }, c, &ok);
+    EXPECT_FALSE(ok) << NormalWeightingName(w);
+    Corners(w, Vec3<float>{ 0, 0, 0 }, Vec3<float>{ 1, 0, 0 }, Vec3<float>{ 1, 0, 0 }, c, &ok);
+    EXPECT_FALSE(ok) << NormalWeightingName(w);
+    Corners(w, Vec3<float>{ 3, 3, 3 }, Vec3<float>{ 3, 3, 3 }, Vec3<float>{ 3, 3, 3 }, c, &ok);
+    EXPECT_FALSE(ok) << NormalWeightingName(w);
+  }
+}
+
+TEST(NormalsCore, SliversKeepAccurateNormals)
+{
+  // A needle (one angle 1e-9 rad) and a cap (one angle close to pi), tilted out of every plane.
+  const Vec3<double> u{ 0.48, 0.6, 0.64 }; // unit
+  const Vec3<double> v = Unit(Cross(u, Vec3<double>{ 0, 0, 1 }));
+  const Vec3<double> n = Cross(u, v);
+  const double eps[] = { 1e-3, 1e-6, 1e-9, 1e-12 };
+  for (double e : eps)
+  {
+    const Vec3<double> p0{ 0.0, 0.0, 0.0 };
+    const Vec3<double> needle1{ u.x, u.y, u.z };
+    const Vec3<double> needle2{ u.x + e * v.x, u.y + e * v.y, u.z + e * v.z };
+    const Vec3<double> cap{ 0.5 * u.x + e * v.x, 0.5 * u.y + e * v.y, 0.5 * u.z + e * v.z };
+    for (NormalWeighting w : kAll)
+    {
+      Vec3<float> c[3];
+      bool ok;
+      Corners(w, p0, needle1, needle2, c, &ok);
+      ASSERT_TRUE(ok) << e;
+      // The stored triangle's own plane (it differs from n by rounding of the points).
+      const Vec3<double> nn = StoredNormal(p0, needle1, needle2);
+      EXPECT_LT(std::fabs(Dot(nn, n)), 1.0 + 1e-12);
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_TRUE(std::isfinite(c[k].x) && std::isfinite(c[k].y) && std::isfinite(c[k].z));
+        if (Dot(Cast<double>(c[k]), Cast<double>(c[k])) > 0)
+        {
+          EXPECT_LT(AngleBetween(c[k], nn), 1e-6) << NormalWeightingName(w) << " needle " << e;
+        }
+      }
+      Corners(w, p0, needle1, cap, c, &ok);
+      ASSERT_TRUE(ok) << e;
+      const Vec3<double> nc = StoredNormal(p0, needle1, cap);
+      for (int k = 0; k < 3; ++k)
+      {
+        if (Dot(Cast<double>(c[k]), Cast<double>(c[k])) > 0)
+        {
+          EXPECT_LT(AngleBetween(c[k], nc), 1e-6) << NormalWeightingName(w) << " cap " << e;
+          EXPECT_LT(AngleBetween(c[k], n), 1e-6 + 1e-15 / e) << NormalWeightingName(w);
+        }
+      }
+    }
+  }
+}
+
+TEST(NormalsCore, ContributionsAreScaleInvariantInDirection)
+{
+  const Vec3<double> p0{ 0.1, 0.2, 0.3 }, p1{ 1.1, 0.25, 0.2 }, p2{ 0.3, 1.0, 0.6 };
+  for (NormalWeighting w : kAll)
+  {
+    Vec3<float> ref[3];
+    bool ok;
+    Corners(w, p0, p1, p2, ref, &ok);
+    ASSERT_TRUE(ok);
+    for (double s : { 1e-8, 1e8 })
+    {
+      Vec3<float> c[3];
+      Corners(w, Scale(p0, s), Scale(p1, s), Scale(p2, s), c, &ok);
+      ASSERT_TRUE(ok);
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_LT(AngleBetween(c[k], Unit(Cast<double>(ref[k]))), 1e-6);
+      }
+    }
+  }
+}
+
+TEST(NormalsCore, PolygonMatchesItsTriangles)
+{
+  // A planar convex quad: Newell's normal equals the sum of its two triangles' area vectors.
+  const std::vector<Vec3<double>> q = { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0.5 }, { 0, 1, 0.5 } };
+  auto rel = [&](int i) { return Sub(q[i], q[0]); };
+  const Vec3<double> nw = NewellNormal(4, rel);
+  const Vec3<double> t1 = Cross(Sub(q[1], q[0]), Sub(q[2], q[0]));
+  const Vec3<double> t2 = Cross(Sub(q[2], q[0]), Sub(q[3], q[0]));
+  EXPECT_NEAR(nw.x, t1.x + t2.x, 1e-12);
+  EXPECT_NEAR(nw.y, t1.y + t2.y, 1e-12);
+  EXPECT_NEAR(nw.z, t1.z + t2.z, 1e-12);
+  double angleSum = 0.0;
+  int emitted = 0;
+  EXPECT_TRUE(PolygonCorners<NormalWeighting::Angle>(4, rel, 1.0f,
+    [&](int, const Vec3<float>& c) {
+      angleSum += std::sqrt(Dot(Cast<double>(c), Cast<double>(c)));
+      ++emitted;
+    }));
+  EXPECT_EQ(emitted, 4);
+  EXPECT_NEAR(angleSum, 2.0 * 3.14159265358979, 1e-5); // interior angles of a quad
+  // A degenerate polygon (all points collinear) emits nothing.
+  const std::vector<Vec3<double>> line = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } };
+  EXPECT_FALSE(PolygonCorners<NormalWeighting::Area>(4,
+    [&](int i) { return Sub(line[i], line[0]); }, 1.0f, [&](int, const Vec3<float>&) {}));
+}
+
+TEST(NormalsCore, FinalizeHandlesCancellationAndOverflow)
+{
+  const float fb[3] = { 0, 0, 1 };
+  float out[3];
+  const float zero[3] = { 0, 0, 0 };
+  EXPECT_FALSE(FinalizeNormal(zero, 0.0f, fb, out));
+  EXPECT_EQ(out[2], 1.0f);
+  // Two opposite contributions of L1 norm 2 each cancel exactly.
+  EXPECT_FALSE(FinalizeNormal(zero, 4.0f, fb, out));
+  // Rounding residue far below the contributions' size is cancellation too.
+  const float residue[3] = { 1e-7f, 0, 0 };
+  EXPECT_FALSE(FinalizeNormal(residue, 4.0f, fb, out));
+  // Huge sums normalise without overflow.
+  const float huge[3] = { 3e38f, 3e38f, 0 };
+  EXPECT_TRUE(FinalizeNormal(huge, 3.4e38f, fb, out));
+  EXPECT_NEAR(out[0], 0.70710678f, 1e-7);
+  EXPECT_NEAR(out[1], 0.70710678f, 1e-7);
+  const float tiny[3] = { 1e-44f, 0, 0 };
+  EXPECT_TRUE(FinalizeNormal(tiny, 1e-44f, fb, out));
+  EXPECT_EQ(out[0], 1.0f);
+}
