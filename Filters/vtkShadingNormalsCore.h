@@ -28,6 +28,14 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__) && !defined(VTKSHADING_NO_SIMD)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#define VTKSHADING_CORE_SSE2 1
+#else
+#define VTKSHADING_CORE_SSE2 0
+#endif
+
 namespace vtkShadingCore
 {
 
@@ -59,8 +67,11 @@ inline const char* NormalWeightingName(NormalWeighting w)
 constexpr double kIllConditioned = 1.0 / 16.0;
 /// |a x b| <= kDegenerate * |a| |b| (computed in double) marks a face with no usable normal.
 constexpr double kDegenerate = 64.0 * DBL_EPSILON;
-/// A vertex whose |sum|_1 <= kCancel * sum |c_i|_1 has contributions that cancel.
-constexpr double kCancel = 64.0 * FLT_EPSILON;
+/// A vertex whose largest sum component is <= kCancelF * sum |c_i|_1 has contributions that cancel.
+constexpr float kCancelF = 32.0f * FLT_EPSILON;
+/// Sums whose largest component is below kTinySum are multiplied by kTinyBoost (exact) first.
+constexpr float kTinySum = 8.67361738e-19f; // 2^-60
+constexpr float kTinyBoost = 1.8446744e19f; // 2^64
 
 template <typename T>
 struct Vec3
@@ -395,28 +406,238 @@ inline bool PolygonCorners(int n, RelFn rel, float scale, EmitFn emit)
 }
 
 /**
- * Turns an accumulated sum into a unit normal. `l1sum` is the sum of the L1 norms of the
- * contributions. Returns false (and writes the fallback) when there is no usable direction.
+ * Turns an accumulated sum into a unit normal, in float. `l1sum` is the sum of the L1 norms of
+ * the contributions. Returns false (and writes the fallback) when there is no usable direction:
+ * no contributions, or a sum whose largest component is below kCancel times l1sum (faces that
+ * cancel). The sum is pre-scaled by its largest component (after an exact 2^64 boost for tiny
+ * sums), so neither huge nor denormal sums overflow or underflow. FinalizeNormals4 is the SSE
+ * twin and gives the same bits.
  */
 inline bool FinalizeNormal(const float sum[3], float l1sum, const float fallback[3], float out[3])
 {
-  const double x = sum[0], y = sum[1], z = sum[2];
-  const double s1 = std::fabs(x) + std::fabs(y) + std::fabs(z);
-  if (!(l1sum > 0.0f) || !(s1 > kCancel * static_cast<double>(l1sum)) || !std::isfinite(s1))
+  float x = sum[0], y = sum[1], z = sum[2];
+  const float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+  const float mxy = ax > ay ? ax : ay;
+  float m = mxy > az ? mxy : az;
+  if (!(l1sum > 0.0f) || !(m > kCancelF * l1sum) || !(m <= FLT_MAX))
   {
     out[0] = fallback[0];
     out[1] = fallback[1];
     out[2] = fallback[2];
     return false;
   }
-  // Pre-scale by the L1 norm so the squares cannot overflow.
-  const double sx = x / s1, sy = y / s1, sz = z / s1;
-  const double inv = 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
-  out[0] = static_cast<float>(sx * inv);
-  out[1] = static_cast<float>(sy * inv);
-  out[2] = static_cast<float>(sz * inv);
+  if (m < kTinySum)
+  {
+    x *= kTinyBoost;
+    y *= kTinyBoost;
+    z *= kTinyBoost;
+    m *= kTinyBoost;
+  }
+  const float r = 1.0f / m;
+  const float sx = x * r, sy = y * r, sz = z * r;
+  const float inv = 1.0f / std::sqrt(sx * sx + sy * sy + sz * sz);
+  out[0] = sx * inv;
+  out[1] = sy * inv;
+  out[2] = sz * inv;
   return true;
 }
+
+#if VTKSHADING_CORE_SSE2
+namespace sse
+{
+inline __m128 Abs(__m128 v)
+{
+  return _mm_and_ps(v, _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)));
+}
+/// (v0 + v1) + v2, the summation order of Dot() and L1().
+inline float Sum3(__m128 v)
+{
+  const float x = _mm_cvtss_f32(v);
+  const float y = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
+  const float z = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
+  return (x + y) + z;
+}
+inline float Dot(__m128 a, __m128 b)
+{
+  return Sum3(_mm_mul_ps(a, b));
+}
+/// Lanes 0..2 of the cross product, computed with the same operations as Cross().
+inline __m128 Cross(__m128 a, __m128 b)
+{
+  const __m128 ayzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 bzxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
+  const __m128 azxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
+  const __m128 byzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
+  return _mm_sub_ps(_mm_mul_ps(ayzx, bzxy), _mm_mul_ps(azxy, byzx));
+}
+/// (v.x, v.y, v.z, L1(v)): the accumulator update of one contribution.
+inline __m128 WithL1(__m128 v)
+{
+  const __m128 l = _mm_set1_ps(Sum3(Abs(v)));
+  const __m128 t = _mm_shuffle_ps(v, l, _MM_SHUFFLE(0, 0, 2, 2));
+  return _mm_shuffle_ps(v, t, _MM_SHUFFLE(2, 0, 1, 0));
+}
+inline __m128 FromVec(const Vec3<float>& v)
+{
+  return WithL1(_mm_set_ps(0.0f, v.z, v.y, v.x));
+}
+/// AtanUnit on four lanes (same operations).
+inline __m128 AtanUnit(__m128 t)
+{
+  const __m128 u = _mm_mul_ps(t, t);
+  __m128 p = _mm_set1_ps(2.903796104e-03f);
+  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.628403701e-02f));
+  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(4.304115585e-02f));
+  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(7.533840671e-02f));
+  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.065476354e-01f));
+  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.420715916e-01f));
+  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.999305809e-01f));
+  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(3.333309424e-01f));
+  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(9.999999864e-01f));
+  return _mm_mul_ps(t, p);
+}
+inline __m128 Select(__m128 mask, __m128 a, __m128 b)
+{
+  return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+}
+/// Atan2NonNegative(y, x) per lane, for y > 0.
+inline __m128 Atan2Positive(__m128 y, __m128 x)
+{
+  const __m128 ax = Abs(x);
+  const __m128 hi = _mm_max_ps(ax, y);
+  const __m128 lo = _mm_min_ps(y, ax);
+  __m128 r = AtanUnit(_mm_div_ps(lo, hi));
+  r = Select(_mm_cmpgt_ps(y, ax), _mm_sub_ps(_mm_set1_ps(1.57079632679489662f), r), r);
+  r = Select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(3.14159265358979324f), r), r);
+  return r;
+}
+
+/**
+ * TriangleCorners for float points held in SSE registers (lane 3 ignored). Writes the three
+ * accumulator updates (contribution, L1) and returns false for a degenerate face. Gives the same
+ * bits as the scalar TriangleCorners on the same points (a unit test checks it).
+ */
+template <NormalWeighting W>
+inline bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale, __m128 out[3])
+{
+  const __m128 a = _mm_sub_ps(p1, p0);
+  const __m128 b = _mm_sub_ps(p2, p0);
+  const __m128 c = Cross(a, b);
+  const float cc = Dot(c, c);
+  const float aa = Dot(a, a);
+  const float bb = Dot(b, b);
+  const float thr = static_cast<float>(kIllConditioned * kIllConditioned);
+  bool precise = !(cc > thr * aa * bb) || !std::isfinite(cc);
+  __m128 e = _mm_setzero_ps();
+  float ee = 0.f, inv = 0.f;
+  if (!precise && W == NormalWeighting::Max)
+  {
+    e = _mm_sub_ps(p2, p1);
+    ee = Dot(e, e);
+    inv = 1.0f / (aa * bb * ee);
+    precise = !std::isfinite(inv) || !(inv > 0.0f);
+  }
+  if (precise)
+  {
+    alignas(16) float q[3][4];
+    _mm_store_ps(q[0], p0);
+    _mm_store_ps(q[1], p1);
+    _mm_store_ps(q[2], p2);
+    const Vec3<double> d0{ q[0][0], q[0][1], q[0][2] }, d1{ q[1][0], q[1][1], q[1][2] },
+      d2{ q[2][0], q[2][1], q[2][2] };
+    Vec3<float> v[3];
+    if (!TriangleCornersPrecise<W>(Sub(d1, d0), Sub(d2, d0), Sub(d2, d1), scale, v))
+    {
+      return false;
+    }
+    out[0] = FromVec(v[0]);
+    out[1] = FromVec(v[1]);
+    out[2] = FromVec(v[2]);
+    return true;
+  }
+  switch (W)
+  {
+    case NormalWeighting::Uniform:
+    {
+      out[0] = out[1] = out[2] = WithL1(_mm_mul_ps(c, _mm_set1_ps(1.0f / std::sqrt(cc))));
+      return true;
+    }
+    case NormalWeighting::Area:
+    {
+      out[0] = out[1] = out[2] = WithL1(_mm_mul_ps(c, _mm_set1_ps(0.5f * scale)));
+      return true;
+    }
+    case NormalWeighting::Angle:
+    {
+      const float len = std::sqrt(cc);
+      const __m128 n = _mm_mul_ps(c, _mm_set1_ps(1.0f / len));
+      const __m128 e12 = _mm_sub_ps(p2, p1);
+      const __m128 x = _mm_set_ps(1.0f, Dot(b, e12), -Dot(a, e12), Dot(a, b));
+      alignas(16) float t[4];
+      _mm_store_ps(t, Atan2Positive(_mm_set1_ps(len), x));
+      out[0] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[0])));
+      out[1] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[1])));
+      out[2] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[2])));
+      return true;
+    }
+    case NormalWeighting::Max:
+    {
+      const __m128 cs = _mm_mul_ps(c, _mm_set1_ps(scale));
+      out[0] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(ee * inv)));
+      out[1] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(bb * inv)));
+      out[2] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(aa * inv)));
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
+ * FinalizeNormal for four consecutive accumulators (x, y, z, l1 each, 16-byte aligned), writing
+ * 12 packed floats. Returns the number of fallbacks.
+ */
+inline int FinalizeNormals4(const float* acc, const float fallback[3], float* out)
+{
+  __m128 X = _mm_load_ps(acc), Y = _mm_load_ps(acc + 4), Z = _mm_load_ps(acc + 8),
+         L = _mm_load_ps(acc + 12);
+  _MM_TRANSPOSE4_PS(X, Y, Z, L);
+  const __m128 ax = Abs(X), ay = Abs(Y), az = Abs(Z);
+  __m128 m = _mm_max_ps(_mm_max_ps(ax, ay), az);
+  const __m128 ok = _mm_and_ps(_mm_cmpgt_ps(L, _mm_setzero_ps()),
+    _mm_and_ps(_mm_cmpgt_ps(m, _mm_mul_ps(_mm_set1_ps(kCancelF), L)),
+      _mm_cmple_ps(m, _mm_set1_ps(FLT_MAX))));
+  const __m128 tiny = _mm_cmplt_ps(m, _mm_set1_ps(kTinySum));
+  const __m128 boost = Select(tiny, _mm_set1_ps(kTinyBoost), _mm_set1_ps(1.0f));
+  // Multiply only the tiny lanes (x * 1 is exact, so this matches the scalar branch).
+  X = _mm_mul_ps(X, boost);
+  Y = _mm_mul_ps(Y, boost);
+  Z = _mm_mul_ps(Z, boost);
+  m = _mm_mul_ps(m, boost);
+  // Lanes that fall back divide by 1 instead of a possible 0.
+  const __m128 safeM = Select(ok, m, _mm_set1_ps(1.0f));
+  const __m128 r = _mm_div_ps(_mm_set1_ps(1.0f), safeM);
+  const __m128 sx = _mm_mul_ps(X, r), sy = _mm_mul_ps(Y, r), sz = _mm_mul_ps(Z, r);
+  __m128 len2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(sx, sx), _mm_mul_ps(sy, sy)), _mm_mul_ps(sz, sz));
+  len2 = Select(ok, len2, _mm_set1_ps(1.0f));
+  const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(len2));
+  __m128 nx = Select(ok, _mm_mul_ps(sx, inv), _mm_set1_ps(fallback[0]));
+  __m128 ny = Select(ok, _mm_mul_ps(sy, inv), _mm_set1_ps(fallback[1]));
+  __m128 nz = Select(ok, _mm_mul_ps(sz, inv), _mm_set1_ps(fallback[2]));
+  __m128 nw = _mm_setzero_ps();
+  _MM_TRANSPOSE4_PS(nx, ny, nz, nw);
+  // nx..nw now hold (x_i, y_i, z_i, 0) for the four points; pack them into 12 floats.
+  const __m128 t0 = _mm_shuffle_ps(nx, ny, _MM_SHUFFLE(0, 0, 2, 2));
+  const __m128 r0 = _mm_shuffle_ps(nx, t0, _MM_SHUFFLE(2, 0, 1, 0));
+  const __m128 r1 = _mm_shuffle_ps(ny, nz, _MM_SHUFFLE(1, 0, 2, 1));
+  const __m128 t2 = _mm_shuffle_ps(nz, nw, _MM_SHUFFLE(0, 0, 2, 2));
+  const __m128 r2 = _mm_shuffle_ps(t2, nw, _MM_SHUFFLE(2, 1, 2, 0));
+  _mm_storeu_ps(out, r0);
+  _mm_storeu_ps(out + 4, r1);
+  _mm_storeu_ps(out + 8, r2);
+  return 4 - __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(ok)));
+}
+} // namespace sse
+#endif
 
 } // namespace vtkShadingCore
 

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkVertexNormals);
@@ -57,7 +58,7 @@ struct Chunk
   bool BadIds = false;
 };
 
-struct Accumulator
+struct alignas(16) Accumulator
 {
   float X, Y, Z, L1;
 };
@@ -148,6 +149,7 @@ template <NormalWeighting W, typename PT, typename IdT>
 struct BlockWorker
 {
   const PT* Pts;
+  vtkIdType LastPoint;
   CellsView<IdT> Polys;
   const vtkIdType* StripTris;
   const std::vector<Chunk>* Chunks;
@@ -166,10 +168,67 @@ struct BlockWorker
     return { p[0], p[1], p[2] };
   }
 
+#if VTKSHADING_CORE_SSE2
+  // Four floats from point i (lane 3 belongs to the next point, or is 0 for the last point).
+  __m128 Load(vtkIdType i) const
+  {
+    const float* p = reinterpret_cast<const float*>(this->Pts) + 3 * i;
+    return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_set_ps(0.0f, p[2], p[1], p[0]);
+  }
+
+  template <typename TIdT>
+  void TrianglesSSE(const TIdT* conn, vtkIdType c0, vtkIdType c1, vtkIdType b0, vtkIdType bn,
+    Accumulator* acc, vtkIdType& degenerate) const
+  {
+    __m128 c[3];
+    float* a = reinterpret_cast<float*>(acc);
+    for (vtkIdType t = c0; t < c1; ++t)
+    {
+      const TIdT* tri = conn + 3 * t;
+      const vtkIdType i0 = tri[0], i1 = tri[1], i2 = tri[2];
+      const bool in0 = InBlock(i0, b0, bn);
+      const bool in1 = InBlock(i1, b0, bn);
+      const bool in2 = InBlock(i2, b0, bn);
+      if (!(in0 | in1 | in2))
+      {
+        continue;
+      }
+      if (!vtkShadingCore::sse::TriangleCorners<W>(
+            this->Load(i0), this->Load(i1), this->Load(i2), this->Scale, c))
+      {
+        degenerate += in0 ? 1 : 0;
+        continue;
+      }
+      if (in0)
+      {
+        float* q = a + 4 * (i0 - b0);
+        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[0]));
+      }
+      if (in1)
+      {
+        float* q = a + 4 * (i1 - b0);
+        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[1]));
+      }
+      if (in2)
+      {
+        float* q = a + 4 * (i2 - b0);
+        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[2]));
+      }
+    }
+  }
+#endif
+
   template <typename TIdT>
   void Triangles(const TIdT* conn, vtkIdType c0, vtkIdType c1, vtkIdType b0, vtkIdType bn,
     Accumulator* acc, vtkIdType& degenerate) const
   {
+#if VTKSHADING_CORE_SSE2
+    if (std::is_same<PT, float>::value)
+    {
+      this->TrianglesSSE(conn, c0, c1, b0, bn, acc, degenerate);
+      return;
+    }
+#endif
     Vec3<float> c[3];
     for (vtkIdType t = c0; t < c1; ++t)
     {
@@ -286,7 +345,15 @@ struct BlockWorker
         }
       }
       float* out = this->Normals + 3 * b0;
-      for (vtkIdType i = 0; i < bn; ++i)
+      vtkIdType i = 0;
+#if VTKSHADING_CORE_SSE2
+      for (; i + 4 <= bn; i += 4)
+      {
+        fallbacks += vtkShadingCore::sse::FinalizeNormals4(
+          reinterpret_cast<const float*>(acc + i), this->Fallback, out + 3 * i);
+      }
+#endif
+      for (; i < bn; ++i)
       {
         const float sum[3] = { acc[i].X, acc[i].Y, acc[i].Z };
         if (!vtkShadingCore::FinalizeNormal(sum, acc[i].L1, this->Fallback, out + 3 * i))
@@ -504,6 +571,7 @@ void RunBlocks(vtkVertexNormals* self, const PT* pts, vtkCellArray* polys,
 {
   BlockWorker<W, PT, IdT> worker;
   worker.Pts = pts;
+  worker.LastPoint = static_cast<vtkIdType>(blockStart.back()) - 1;
   if (polys && polys->GetNumberOfCells() > 0)
   {
     worker.Polys = MakeView<IdT>(polys);
