@@ -634,7 +634,8 @@ inline int FinalizeNormals4(const float* acc, const float fallback[3], float* ou
   _mm_storeu_ps(out, r0);
   _mm_storeu_ps(out + 4, r1);
   _mm_storeu_ps(out + 8, r2);
-  return 4 - __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(ok)));
+  // Number of clear bits in the 4-bit mask (no POPCNT on baseline x86-64).
+  return static_cast<int>((0x0112122312232334ull >> (4 * _mm_movemask_ps(ok))) & 0xF);
 }
 } // namespace sse
 #endif

@@ -41,6 +41,7 @@ constexpr vtkIdType kChunkCells = 2048;
 // Blocks of points own their sums; there are at most 64 of them (one mask bit each).
 constexpr int kMaxBlocks = 64;
 constexpr int kMinBlockShift = 12;
+constexpr int kMaxPreferredShift = 16; // 64k points: a 1 MB accumulator block
 
 enum ChunkKind : uint8_t
 {
@@ -383,6 +384,13 @@ struct PointScan
   }
   void operator()(vtkIdType first, vtkIdType last)
   {
+#if VTKSHADING_CORE_SSE2
+    if (std::is_same<PT, float>::value)
+    {
+      this->ScanSSE(reinterpret_cast<const float*>(this->Pts), first, last);
+      return;
+    }
+#endif
     std::array<double, 6>& b = this->Bounds.Local();
     PT lo[3] = { static_cast<PT>(b[0]), static_cast<PT>(b[2]), static_cast<PT>(b[4]) };
     PT hi[3] = { static_cast<PT>(b[1]), static_cast<PT>(b[3]), static_cast<PT>(b[5]) };
@@ -404,6 +412,56 @@ struct PointScan
     }
     this->NonFinite.Local() += bad;
   }
+#if VTKSHADING_CORE_SSE2
+  // Four points (12 floats) at a time: lanes hold (x y z x)(y z x y)(z x y z).
+  void ScanSSE(const float* pts, vtkIdType first, vtkIdType last)
+  {
+    std::array<double, 6>& b = this->Bounds.Local();
+    const float inf = std::numeric_limits<float>::infinity();
+    __m128 lo[3], hi[3], bad = _mm_setzero_ps();
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = _mm_set1_ps(inf);
+      hi[k] = _mm_set1_ps(-inf);
+    }
+    vtkIdType i = first;
+    for (; i + 4 <= last; i += 4)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const __m128 v = _mm_loadu_ps(pts + 3 * i + 4 * k);
+        // v - v is 0 for finite values and NaN for NaN or Inf.
+        bad = _mm_or_ps(bad, _mm_cmpunord_ps(_mm_sub_ps(v, v), _mm_sub_ps(v, v)));
+        lo[k] = _mm_min_ps(lo[k], v);
+        hi[k] = _mm_max_ps(hi[k], v);
+      }
+    }
+    alignas(16) float l[3][4], h[3][4];
+    for (int k = 0; k < 3; ++k)
+    {
+      _mm_store_ps(l[k], lo[k]);
+      _mm_store_ps(h[k], hi[k]);
+    }
+    vtkIdType nonFinite = _mm_movemask_ps(bad) ? 1 : 0;
+    for (int lane = 0; lane < 12; ++lane)
+    {
+      const int comp = lane % 3;
+      b[2 * comp] = std::min(b[2 * comp], static_cast<double>(l[lane / 4][lane % 4]));
+      b[2 * comp + 1] = std::max(b[2 * comp + 1], static_cast<double>(h[lane / 4][lane % 4]));
+    }
+    for (; i < last; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const float v = pts[3 * i + k];
+        nonFinite += std::isfinite(v) ? 0 : 1;
+        b[2 * k] = std::min(b[2 * k], static_cast<double>(v));
+        b[2 * k + 1] = std::max(b[2 * k + 1], static_cast<double>(v));
+      }
+    }
+    this->NonFinite.Local() += nonFinite;
+  }
+#endif
   void Reduce() {}
 };
 
@@ -718,15 +776,20 @@ int vtkVertexNormals::RequestData(
   }
   if (nonFinite > 0)
   {
-    vtkErrorMacro(<< "Input has " << nonFinite
-                  << " non-finite (NaN or Inf) point coordinates; no normals computed.");
+    vtkErrorMacro(<< "Input has non-finite (NaN or Inf) point coordinates; no normals computed.");
     return 1;
   }
   this->UpdateProgress(0.1);
 
   // Pass 2: topology analysis (cached while the cells are unchanged).
   Internals& in = *this->Internal;
+  // Blocks: about 16 of them (load balance with few scanned overlaps), 4k to 64k points each,
+  // and never more than 64.
   int shift = kMinBlockShift;
+  while (shift < kMaxPreferredShift && (numPts >> (shift + 1)) >= 16)
+  {
+    ++shift;
+  }
   while ((numPts >> shift) >= kMaxBlocks)
   {
     ++shift;

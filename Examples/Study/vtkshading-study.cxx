@@ -138,7 +138,7 @@ int main(int argc, char* argv[])
   int done = 0;
   for (const char* surface : { "sphere", "torus", "ellipsoid" })
   {
-    for (double jitter : { 0.0, 0.35 })
+    for (double jitter : { 0.0, 0.2 })
     {
       for (int level : levels)
       {

@@ -7,7 +7,9 @@
  * - ellipsoid (the sphere's grid scaled per axis);
  * - torus (periodic grid).
  * "Jittered" moves every non-pole grid point by up to `jitter` grid cells in parameter space,
- * so the mesh is irregular while the points stay exactly on the surface.
+ * so the mesh is irregular while the points stay exactly on the surface. Keep jitter below 0.25:
+ * with independent moves of up to j cells a triangle keeps its orientation only while
+ * (2j)^2 < (1 - 2j)^2, so larger jitter folds some triangles over.
  */
 #ifndef vtkShadingTestMeshes_h
 #define vtkShadingTestMeshes_h

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 using namespace vtkShadingCore;
@@ -222,3 +223,134 @@ TEST(NormalsCore, FinalizeHandlesCancellationAndOverflow)
   EXPECT_TRUE(FinalizeNormal(tiny, 1e-44f, fb, out));
   EXPECT_EQ(out[0], 1.0f);
 }
+
+#if VTKSHADING_CORE_SSE2
+namespace
+{
+// Deterministic pseudo-random floats in [-1, 1).
+struct Rng
+{
+  uint64_t S = 0x853c49e6748fea9bull;
+  float Next()
+  {
+    S ^= S << 13;
+    S ^= S >> 7;
+    S ^= S << 17;
+    return static_cast<float>(S >> 40) / 8388608.0f - 1.0f;
+  }
+};
+bool SameBits(float a, float b)
+{
+  return std::memcmp(&a, &b, sizeof(float)) == 0;
+}
+}
+
+TEST(NormalsCore, SSETwinsGiveTheScalarBits)
+{
+  Rng rng;
+  int mismatches = 0, precise = 0;
+  for (int i = 0; i < 200000; ++i)
+  {
+    Vec3<float> p[3];
+    for (auto& q : p)
+    {
+      q = { rng.Next(), rng.Next(), rng.Next() };
+    }
+    switch (i % 5)
+    {
+      case 1: // needle
+        p[2] = { p[1].x + 1e-6f * p[2].x, p[1].y + 1e-6f * p[2].y, p[1].z };
+        break;
+      case 2: // tiny and huge scales
+        for (auto& q : p)
+        {
+          q = Scale(q, (i & 8) ? 1e-15f : 1e15f);
+        }
+        break;
+      case 3: // degenerate
+        p[2] = p[1];
+        break;
+      default:
+        break;
+    }
+    for (NormalWeighting w : kAll)
+    {
+      Vec3<float> ref[3];
+      const bool ok = TriangleCorners(w, p[0], p[1], p[2], 1.0f, ref);
+      const __m128 l0 = _mm_set_ps(0.f, p[0].z, p[0].y, p[0].x);
+      const __m128 l1 = _mm_set_ps(0.f, p[1].z, p[1].y, p[1].x);
+      const __m128 l2 = _mm_set_ps(0.f, p[2].z, p[2].y, p[2].x);
+      __m128 v[3];
+      bool okS = false;
+      switch (w)
+      {
+        case NormalWeighting::Uniform:
+          okS = sse::TriangleCorners<NormalWeighting::Uniform>(l0, l1, l2, 1.0f, v);
+          break;
+        case NormalWeighting::Area:
+          okS = sse::TriangleCorners<NormalWeighting::Area>(l0, l1, l2, 1.0f, v);
+          break;
+        case NormalWeighting::Angle:
+          okS = sse::TriangleCorners<NormalWeighting::Angle>(l0, l1, l2, 1.0f, v);
+          break;
+        case NormalWeighting::Max:
+          okS = sse::TriangleCorners<NormalWeighting::Max>(l0, l1, l2, 1.0f, v);
+          break;
+      }
+      ASSERT_EQ(ok, okS);
+      if (!ok)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        alignas(16) float lanes[4];
+        _mm_store_ps(lanes, v[k]);
+        mismatches += !SameBits(lanes[0], ref[k].x) + !SameBits(lanes[1], ref[k].y) +
+          !SameBits(lanes[2], ref[k].z) + !SameBits(lanes[3], L1(ref[k]));
+      }
+      precise += (i % 5) != 0 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(precise, 0);
+}
+
+TEST(NormalsCore, SSEFinalizeGivesTheScalarBits)
+{
+  Rng rng;
+  const float fb[3] = { 0.f, 0.6f, 0.8f };
+  int mismatches = 0, fallbacks = 0, fallbacksS = 0;
+  for (int i = 0; i < 100000; ++i)
+  {
+    alignas(16) float acc[16];
+    for (int k = 0; k < 4; ++k)
+    {
+      const float scale = (k == 1) ? 1e-30f : (k == 2 ? 1e30f : 1.0f);
+      acc[4 * k] = rng.Next() * scale;
+      acc[4 * k + 1] = rng.Next() * scale;
+      acc[4 * k + 2] = rng.Next() * scale;
+      acc[4 * k + 3] = (i % 7 == 0) ? 0.0f : std::fabs(rng.Next()) * scale * ((i % 3) ? 3.f : 1e7f);
+    }
+    if (i % 11 == 0)
+    {
+      acc[0] = acc[1] = acc[2] = 0.0f;
+    }
+    alignas(16) float out[12];
+    fallbacksS += sse::FinalizeNormals4(acc, fb, out);
+    for (int k = 0; k < 4; ++k)
+    {
+      float ref[3];
+      fallbacks += FinalizeNormal(acc + 4 * k, acc[4 * k + 3], fb, ref) ? 0 : 1;
+      for (int j = 0; j < 3; ++j)
+      {
+        mismatches += !SameBits(out[3 * k + j], ref[j]);
+        EXPECT_TRUE(std::isfinite(out[3 * k + j]));
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(fallbacks, fallbacksS);
+  EXPECT_GT(fallbacks, 0);
+}
+#endif

@@ -138,7 +138,7 @@ TEST(VertexNormals, OutputIsActiveUnitFloatNormalsAndPassesDataThrough)
 
 TEST(VertexNormals, MaxIsExactOnSpheresAndOthersConverge)
 {
-  for (double jitter : { 0.0, 0.3 })
+  for (double jitter : { 0.0, 0.2 })
   {
     AnalyticMesh coarse = Sphere(16, 10, jitter), fine = Sphere(64, 34, jitter);
     for (int w : kWeightings)
@@ -170,8 +170,8 @@ TEST(VertexNormals, ErrorFallsWithTessellationOnTorusAndEllipsoid)
     double previous = 1e9;
     for (int res : { 12, 24, 48, 96 })
     {
-      AnalyticMesh t = Torus(res, res / 2, 0.25);
-      AnalyticMesh e = Ellipsoid(res, res / 2 + 1, 0.25);
+      AnalyticMesh t = Torus(res, res / 2, 0.2);
+      AnalyticMesh e = Ellipsoid(res, res / 2 + 1, 0.2);
       const double err =
         CompareNormals(RunFilter(t.Mesh, w)->GetPointData()->GetNormals(), t.Normals).Mean +
         CompareNormals(RunFilter(e.Mesh, w)->GetPointData()->GetNormals(), e.Normals).Mean;
@@ -184,7 +184,7 @@ TEST(VertexNormals, ErrorFallsWithTessellationOnTorusAndEllipsoid)
 
 TEST(VertexNormals, AreaMatchesVtkTriangleMeshPointNormals)
 {
-  AnalyticMesh m = Torus(40, 20, 0.3);
+  AnalyticMesh m = Torus(40, 20, 0.2);
   vtkNew<vtkTriangleMeshPointNormals> ref;
   ref->SetInputData(m.Mesh);
   ref->Update();

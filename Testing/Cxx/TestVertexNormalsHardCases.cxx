@@ -175,7 +175,7 @@ TEST(HardCases, NeedleAndCapSlivers)
 
 TEST(HardCases, TranslationAndScaleInvariance)
 {
-  AnalyticMesh m = Torus(30, 15, 0.3);
+  AnalyticMesh m = Torus(30, 15, 0.2);
   auto doubles = [](vtkPolyData* in, double s, double offset) {
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();
