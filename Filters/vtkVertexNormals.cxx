@@ -151,6 +151,7 @@ struct BlockWorker
 {
   const PT* Pts;
   vtkIdType LastPoint;
+  bool PoorLocality;
   CellsView<IdT> Polys;
   const vtkIdType* StripTris;
   const std::vector<Chunk>* Chunks;
@@ -177,15 +178,34 @@ struct BlockWorker
     return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_set_ps(0.0f, p[2], p[1], p[0]);
   }
 
-  template <typename TIdT>
+  // Prefetch distance (triangles) when point ids jump around memory (poor locality).
+  static constexpr vtkIdType kPrefetch = 12;
+
+  template <bool Prefetch, typename TIdT>
   void TrianglesSSE(const TIdT* conn, vtkIdType c0, vtkIdType c1, vtkIdType b0, vtkIdType bn,
     Accumulator* acc, vtkIdType& degenerate) const
   {
     __m128 c[3];
     float* a = reinterpret_cast<float*>(acc);
+    const float* pts = reinterpret_cast<const float*>(this->Pts);
     for (vtkIdType t = c0; t < c1; ++t)
     {
       const TIdT* tri = conn + 3 * t;
+      if (Prefetch && t + kPrefetch < c1)
+      {
+        // Random point ids: fetch the points and accumulators of a later triangle now, so the
+        // cache misses overlap instead of queueing (prefetches of foreign addresses are harmless).
+        const TIdT* far = tri + 3 * kPrefetch;
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType id = far[k];
+          _mm_prefetch(reinterpret_cast<const char*>(pts + 3 * id), _MM_HINT_T0);
+          if (InBlock(id, b0, bn))
+          {
+            _mm_prefetch(reinterpret_cast<const char*>(a + 4 * (id - b0)), _MM_HINT_T0);
+          }
+        }
+      }
       const vtkIdType i0 = tri[0], i1 = tri[1], i2 = tri[2];
       const bool in0 = InBlock(i0, b0, bn);
       const bool in1 = InBlock(i1, b0, bn);
@@ -226,7 +246,14 @@ struct BlockWorker
 #if VTKSHADING_CORE_SSE2
     if (std::is_same<PT, float>::value)
     {
-      this->TrianglesSSE(conn, c0, c1, b0, bn, acc, degenerate);
+      if (this->PoorLocality)
+      {
+        this->TrianglesSSE<true>(conn, c0, c1, b0, bn, acc, degenerate);
+      }
+      else
+      {
+        this->TrianglesSSE<false>(conn, c0, c1, b0, bn, acc, degenerate);
+      }
       return;
     }
 #endif
@@ -624,12 +651,13 @@ template <NormalWeighting W, typename PT, typename IdT>
 void RunBlocks(vtkVertexNormals* self, const PT* pts, vtkCellArray* polys,
   const std::vector<vtkIdType>& stripTris, const std::vector<Chunk>& chunks,
   const std::vector<std::vector<int>>& blockChunks, const std::vector<vtkIdType>& blockStart,
-  float scale, const float fallback[3], float* normals, vtkIdType& fallbacks,
+  bool poorLocality, float scale, const float fallback[3], float* normals, vtkIdType& fallbacks,
   vtkIdType& degenerate)
 {
   BlockWorker<W, PT, IdT> worker;
   worker.Pts = pts;
   worker.LastPoint = static_cast<vtkIdType>(blockStart.back()) - 1;
+  worker.PoorLocality = poorLocality;
   if (polys && polys->GetNumberOfCells() > 0)
   {
     worker.Polys = MakeView<IdT>(polys);
@@ -666,26 +694,26 @@ template <typename PT, typename IdT>
 void DispatchWeighting(int weighting, vtkVertexNormals* self, const PT* pts, vtkCellArray* polys,
   const std::vector<vtkIdType>& stripTris, const std::vector<Chunk>& chunks,
   const std::vector<std::vector<int>>& blockChunks, const std::vector<vtkIdType>& blockStart,
-  float scale, const float fallback[3], float* normals, vtkIdType& fallbacks,
+  bool poorLocality, float scale, const float fallback[3], float* normals, vtkIdType& fallbacks,
   vtkIdType& degenerate)
 {
   switch (weighting)
   {
     case vtkVertexNormals::UNIFORM:
       RunBlocks<NormalWeighting::Uniform, PT, IdT>(self, pts, polys, stripTris, chunks,
-        blockChunks, blockStart, scale, fallback, normals, fallbacks, degenerate);
+        blockChunks, blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
       break;
     case vtkVertexNormals::ANGLE:
       RunBlocks<NormalWeighting::Angle, PT, IdT>(self, pts, polys, stripTris, chunks, blockChunks,
-        blockStart, scale, fallback, normals, fallbacks, degenerate);
+        blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
       break;
     case vtkVertexNormals::MAX:
       RunBlocks<NormalWeighting::Max, PT, IdT>(self, pts, polys, stripTris, chunks, blockChunks,
-        blockStart, scale, fallback, normals, fallbacks, degenerate);
+        blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
       break;
     default:
       RunBlocks<NormalWeighting::Area, PT, IdT>(self, pts, polys, stripTris, chunks, blockChunks,
-        blockStart, scale, fallback, normals, fallbacks, degenerate);
+        blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
       break;
   }
 }
@@ -973,26 +1001,26 @@ int vtkVertexNormals::RequestData(
   if (useFloat && ids64)
   {
     DispatchWeighting<float, vtkTypeInt64>(this->Weighting, this, static_cast<const float*>(rawPts),
-      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, scale, fallback, nptr,
+      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale, fallback, nptr,
       fallbacks, degenerate);
   }
   else if (useFloat)
   {
     DispatchWeighting<float, vtkTypeInt32>(this->Weighting, this, static_cast<const float*>(rawPts),
-      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, scale, fallback, nptr,
+      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale, fallback, nptr,
       fallbacks, degenerate);
   }
   else if (ids64)
   {
     DispatchWeighting<double, vtkTypeInt64>(this->Weighting, this,
       static_cast<const double*>(rawPts), polys, in.StripTris, in.Chunks, in.BlockChunks,
-      in.BlockStart, scale, fallback, nptr, fallbacks, degenerate);
+      in.BlockStart, !in.GoodLocality, scale, fallback, nptr, fallbacks, degenerate);
   }
   else
   {
     DispatchWeighting<double, vtkTypeInt32>(this->Weighting, this,
       static_cast<const double*>(rawPts), polys, in.StripTris, in.Chunks, in.BlockChunks,
-      in.BlockStart, scale, fallback, nptr, fallbacks, degenerate);
+      in.BlockStart, !in.GoodLocality, scale, fallback, nptr, fallbacks, degenerate);
   }
   this->NumberOfFallbackNormals = fallbacks;
   this->NumberOfDegenerateCells = degenerate;
