@@ -57,6 +57,7 @@ struct Chunk
   vtkIdType End = 0;
   uint8_t Kind = PolyTriangles;
   bool BadIds = false;
+  bool SafeLoads = false; // no cell uses the last point: 4-float loads stay inside the array
 };
 
 struct alignas(16) Accumulator
@@ -129,17 +130,18 @@ struct AnalyzeChunks
       }
       const IdT* conn = this->Cells.Conn;
       const vtkIdType e0 = off[c0], e1 = off[c1];
-      uint64_t mask = 0;
-      bool bad = false;
+      uint64_t mask = 0, maxId = 0;
       const uint64_t n = static_cast<uint64_t>(this->NumPoints);
       for (vtkIdType e = e0; e < e1; ++e)
       {
+        // Negative ids become huge unsigned values and fail the range test too.
         const uint64_t id = static_cast<uint64_t>(static_cast<vtkIdType>(conn[e]));
-        bad |= id >= n;
+        maxId = id > maxId ? id : maxId;
         mask |= uint64_t(1) << ((id >> this->Shift) & 63);
       }
       ch.Mask = mask;
-      ch.BadIds = bad;
+      ch.BadIds = maxId >= n;
+      ch.SafeLoads = maxId + 1 < n;
       ch.Kind = allTri ? PolyTriangles : PolyGeneral;
     }
   }
@@ -183,7 +185,7 @@ struct BlockWorker
 
   template <bool Prefetch, typename TIdT>
   void TrianglesSSE(const TIdT* conn, vtkIdType c0, vtkIdType c1, vtkIdType b0, vtkIdType bn,
-    Accumulator* acc, vtkIdType& degenerate) const
+    Accumulator* acc, vtkIdType& degenerate, bool safeLoads) const
   {
     __m128 c[3];
     float* a = reinterpret_cast<float*>(acc);
@@ -214,45 +216,40 @@ struct BlockWorker
       {
         continue;
       }
-      if (!vtkShadingCore::sse::TriangleCorners<W>(
-            this->Load(i0), this->Load(i1), this->Load(i2), this->Scale, c))
+      const __m128 p0 = safeLoads ? _mm_loadu_ps(pts + 3 * i0) : this->Load(i0);
+      const __m128 p1 = safeLoads ? _mm_loadu_ps(pts + 3 * i1) : this->Load(i1);
+      const __m128 p2 = safeLoads ? _mm_loadu_ps(pts + 3 * i2) : this->Load(i2);
+      if (!vtkShadingCore::sse::TriangleCorners<W>(p0, p1, p2, this->Scale, c))
       {
         degenerate += in0 ? 1 : 0;
         continue;
       }
-      if (in0)
-      {
-        float* q = a + 4 * (i0 - b0);
-        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[0]));
-      }
-      if (in1)
-      {
-        float* q = a + 4 * (i1 - b0);
-        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[1]));
-      }
-      if (in2)
-      {
-        float* q = a + 4 * (i2 - b0);
-        _mm_store_ps(q, _mm_add_ps(_mm_load_ps(q), c[2]));
-      }
+      // Corners outside the block go to the sink slot at index bn (never read): no branches.
+      float* q0 = a + 4 * (in0 ? i0 - b0 : bn);
+      float* q1 = a + 4 * (in1 ? i1 - b0 : bn);
+      float* q2 = a + 4 * (in2 ? i2 - b0 : bn);
+      _mm_store_ps(q0, _mm_add_ps(_mm_load_ps(q0), c[0]));
+      _mm_store_ps(q1, _mm_add_ps(_mm_load_ps(q1), c[1]));
+      _mm_store_ps(q2, _mm_add_ps(_mm_load_ps(q2), c[2]));
     }
   }
 #endif
 
   template <typename TIdT>
   void Triangles(const TIdT* conn, vtkIdType c0, vtkIdType c1, vtkIdType b0, vtkIdType bn,
-    Accumulator* acc, vtkIdType& degenerate) const
+    Accumulator* acc, vtkIdType& degenerate, bool safeLoads = false) const
   {
+    (void)safeLoads;
 #if VTKSHADING_CORE_SSE2
     if (std::is_same<PT, float>::value)
     {
       if (this->PoorLocality)
       {
-        this->TrianglesSSE<true>(conn, c0, c1, b0, bn, acc, degenerate);
+        this->TrianglesSSE<true>(conn, c0, c1, b0, bn, acc, degenerate, safeLoads);
       }
       else
       {
-        this->TrianglesSSE<false>(conn, c0, c1, b0, bn, acc, degenerate);
+        this->TrianglesSSE<false>(conn, c0, c1, b0, bn, acc, degenerate, safeLoads);
       }
       return;
     }
@@ -350,9 +347,9 @@ struct BlockWorker
     {
       const vtkIdType b0 = (*this->BlockStart)[b];
       const vtkIdType bn = (*this->BlockStart)[b + 1] - b0;
-      if (static_cast<vtkIdType>(scratch.size()) < bn)
+      if (static_cast<vtkIdType>(scratch.size()) < bn + 1)
       {
-        scratch.resize(bn);
+        scratch.resize(bn + 1); // + the sink slot
       }
       Accumulator* acc = scratch.data();
       std::fill(acc, acc + bn, Accumulator{ 0.f, 0.f, 0.f, 0.f });
@@ -362,13 +359,15 @@ struct BlockWorker
         switch (ch.Kind)
         {
           case PolyTriangles:
-            this->Triangles(this->Polys.Conn, ch.Begin, ch.End, b0, bn, acc, degenerate);
+            this->Triangles(
+              this->Polys.Conn, ch.Begin, ch.End, b0, bn, acc, degenerate, ch.SafeLoads);
             break;
           case PolyGeneral:
             this->Polygons(ch.Begin, ch.End, b0, bn, acc, degenerate);
             break;
           default:
-            this->Triangles(this->StripTris, ch.Begin, ch.End, b0, bn, acc, degenerate);
+            this->Triangles(
+              this->StripTris, ch.Begin, ch.End, b0, bn, acc, degenerate, ch.SafeLoads);
             break;
         }
       }
@@ -883,10 +882,13 @@ int vtkVertexNormals::RequestData(
         ch.Begin = t;
         ch.End = std::min(numStripTris, t + kChunkCells);
         ch.Kind = StripTriangles;
+        vtkIdType maxId = 0;
         for (vtkIdType e = 3 * ch.Begin; e < 3 * ch.End; ++e)
         {
           ch.Mask |= uint64_t(1) << ((in.StripTris[e] >> shift) & 63);
+          maxId = std::max(maxId, in.StripTris[e]);
         }
+        ch.SafeLoads = maxId + 1 < numPts;
         in.Chunks.push_back(ch);
       }
     }
