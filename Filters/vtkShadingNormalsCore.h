@@ -11,7 +11,8 @@
  *   Uniform  c = n_f                          (the seed's N_v = sum N_i / |sum N_i|)
  *   Area     c = A_f n_f                      (weight proportional to the face area)
  *   Angle    c = theta_k n_f                  (Thuermer & Wuethrich 1998, theta_k = corner angle)
- *   Max      c = (a x b) / (|a|^2 |b|^2)      (Max 1999, a, b the two corner edges; exact on spheres)
+ *   Max      c = (a x b) / (|a|^2 |b|^2)      (Max 1999, a, b the two corner edges; exact on
+ * spheres)
  *
  * Numerical rules (see the hard-case tests):
  * - every threshold is relative (a face is degenerate when |a x b| <= kDegenerate |a||b|), so the
@@ -171,8 +172,8 @@ inline Vec3<double> CrossAccurate(const Vec3<double>& a, const Vec3<double>& b)
  * multiply-adds so even a 1e-12 rad needle gets the normal of the triangle as stored.
  */
 template <NormalWeighting W>
-inline bool TriangleCornersPrecise(
-  const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& e, float scale, Vec3<float> out[3])
+inline bool TriangleCornersPrecise(const Vec3<double>& a, const Vec3<double>& b,
+  const Vec3<double>& e, float scale, Vec3<float> out[3])
 {
   const double aa = Dot(a, a), bb = Dot(b, b);
   Vec3<double> c = Cross(a, b);
@@ -508,7 +509,8 @@ inline __m128 Atan2Positive(__m128 y, __m128 x)
   const __m128 lo = _mm_min_ps(y, ax);
   __m128 r = AtanUnit(_mm_div_ps(lo, hi));
   r = Select(_mm_cmpgt_ps(y, ax), _mm_sub_ps(_mm_set1_ps(1.57079632679489662f), r), r);
-  r = Select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(3.14159265358979324f), r), r);
+  r =
+    Select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(3.14159265358979324f), r), r);
   return r;
 }
 

@@ -17,8 +17,8 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
 #include "vtkShadingNormalsCore.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <array>
@@ -119,8 +119,8 @@ struct AnalyzeChunks
       Chunk& ch = (*this->Chunks)[k];
       const IdT* off = this->Cells.Offsets;
       const vtkIdType c0 = ch.Begin, c1 = ch.End;
-      bool allTri = (static_cast<vtkIdType>(off[c1]) - static_cast<vtkIdType>(off[c0])) ==
-        3 * (c1 - c0);
+      bool allTri =
+        (static_cast<vtkIdType>(off[c1]) - static_cast<vtkIdType>(off[c0])) == 3 * (c1 - c0);
       if (allTri)
       {
         for (vtkIdType c = c0; c < c1; ++c)
@@ -316,10 +316,10 @@ struct BlockWorker
         continue;
       }
       const Vec3<PT> origin = this->P(ids[0]);
-      auto rel = [&](int i) {
-        return vtkShadingCore::Cast<double>(vtkShadingCore::Sub(this->P(ids[i]), origin));
-      };
-      auto emit = [&](int i, const Vec3<float>& v) {
+      auto rel = [&](int i)
+      { return vtkShadingCore::Cast<double>(vtkShadingCore::Sub(this->P(ids[i]), origin)); };
+      auto emit = [&](int i, const Vec3<float>& v)
+      {
         if (InBlock(ids[i], b0, bn))
         {
           Add(acc[ids[i] - b0], v);
@@ -699,8 +699,8 @@ void DispatchWeighting(int weighting, vtkVertexNormals* self, const PT* pts, vtk
   switch (weighting)
   {
     case vtkVertexNormals::UNIFORM:
-      RunBlocks<NormalWeighting::Uniform, PT, IdT>(self, pts, polys, stripTris, chunks,
-        blockChunks, blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
+      RunBlocks<NormalWeighting::Uniform, PT, IdT>(self, pts, polys, stripTris, chunks, blockChunks,
+        blockStart, poorLocality, scale, fallback, normals, fallbacks, degenerate);
       break;
     case vtkVertexNormals::ANGLE:
       RunBlocks<NormalWeighting::Angle, PT, IdT>(self, pts, polys, stripTris, chunks, blockChunks,
@@ -773,7 +773,8 @@ int vtkVertexNormals::RequestData(
   // Pass 1: finite check and bounds.
   double bounds[6];
   vtkIdType nonFinite = 0;
-  auto scanPoints = [&](auto* pts) {
+  auto scanPoints = [&](auto* pts)
+  {
     using PT = std::remove_const_t<std::remove_pointer_t<decltype(pts)>>;
     PointScan<PT> scan;
     scan.Pts = pts;
@@ -1003,14 +1004,14 @@ int vtkVertexNormals::RequestData(
   if (useFloat && ids64)
   {
     DispatchWeighting<float, vtkTypeInt64>(this->Weighting, this, static_cast<const float*>(rawPts),
-      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale, fallback, nptr,
-      fallbacks, degenerate);
+      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale,
+      fallback, nptr, fallbacks, degenerate);
   }
   else if (useFloat)
   {
     DispatchWeighting<float, vtkTypeInt32>(this->Weighting, this, static_cast<const float*>(rawPts),
-      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale, fallback, nptr,
-      fallbacks, degenerate);
+      polys, in.StripTris, in.Chunks, in.BlockChunks, in.BlockStart, !in.GoodLocality, scale,
+      fallback, nptr, fallbacks, degenerate);
   }
   else if (ids64)
   {
@@ -1041,7 +1042,8 @@ int vtkVertexNormals::RequestData(
     cellNormals->SetNumberOfTuples(numCells);
     float* cptr = cellNormals->GetPointer(0);
     std::fill(cptr, cptr + 3 * numVertsLines, 0.0f);
-    auto cellPass = [&](auto* pts) {
+    auto cellPass = [&](auto* pts)
+    {
       using PT = std::remove_const_t<std::remove_pointer_t<decltype(pts)>>;
       CellNormalsWorker<PT> w;
       w.Pts = pts;

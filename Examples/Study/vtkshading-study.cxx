@@ -48,28 +48,34 @@ std::vector<Method> Methods()
   for (int w : { vtkVertexNormals::UNIFORM, vtkVertexNormals::AREA, vtkVertexNormals::ANGLE,
          vtkVertexNormals::MAX })
   {
-    m.push_back({ std::string(vtkVertexNormals::GetWeightingAsString(w)), [w](vtkPolyData* pd) {
-                   vtkNew<vtkVertexNormals> f;
-                   f->SetWeighting(w);
-                   f->SetInputData(pd);
-                   f->Update();
-                   return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
-                 } });
+    m.push_back({ std::string(vtkVertexNormals::GetWeightingAsString(w)),
+      [w](vtkPolyData* pd)
+      {
+        vtkNew<vtkVertexNormals> f;
+        f->SetWeighting(w);
+        f->SetInputData(pd);
+        f->Update();
+        return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
+      } });
   }
-  m.push_back({ "vtkPolyDataNormals", [](vtkPolyData* pd) {
-                 vtkNew<vtkPolyDataNormals> f;
-                 f->SplittingOff();
-                 f->ConsistencyOff();
-                 f->SetInputData(pd);
-                 f->Update();
-                 return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
-               } });
-  m.push_back({ "vtkTriangleMeshPointNormals", [](vtkPolyData* pd) {
-                 vtkNew<vtkTriangleMeshPointNormals> f;
-                 f->SetInputData(pd);
-                 f->Update();
-                 return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
-               } });
+  m.push_back({ "vtkPolyDataNormals",
+    [](vtkPolyData* pd)
+    {
+      vtkNew<vtkPolyDataNormals> f;
+      f->SplittingOff();
+      f->ConsistencyOff();
+      f->SetInputData(pd);
+      f->Update();
+      return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
+    } });
+  m.push_back({ "vtkTriangleMeshPointNormals",
+    [](vtkPolyData* pd)
+    {
+      vtkNew<vtkTriangleMeshPointNormals> f;
+      f->SetInputData(pd);
+      f->Update();
+      return vtkSmartPointer<vtkDataArray>(f->GetOutput()->GetPointData()->GetNormals());
+    } });
   return m;
 }
 
@@ -204,8 +210,8 @@ int main(int argc, char* argv[])
       const AngularError e = CompareNormals(meth.Run(b), refN);
       const double ms = TimeMs([&] { meth.Run(b); }, 9);
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %.4g | %.4g | %.3f |\n", meth.Name.c_str(), e.Mean,
-        e.Max, ms);
+      std::snprintf(
+        line, sizeof(line), "| %s | %.4g | %.4g | %.3f |\n", meth.Name.c_str(), e.Mean, e.Max, ms);
       md << line;
       csv << "bunny,scan," << b->GetNumberOfPolys() << "," << meth.Name << "," << e.Mean << ","
           << e.Max << "," << ms << "\n";

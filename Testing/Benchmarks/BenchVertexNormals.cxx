@@ -152,14 +152,16 @@ void Bench(const std::string& meshName, vtkPolyData* mesh, int reps, bool withPo
     "vtkTriangleMeshPointNormals", mesh, reps, [](vtkTriangleMeshPointNormals*) {}, false));
   for (int w : ws)
   {
-    rows.push_back(Measure<vtkVertexNormals>(std::string("vtkVertexNormals ") +
-        vtkVertexNormals::GetWeightingAsString(w),
-      mesh, reps, [w](vtkVertexNormals* f) { f->SetWeighting(w); }, true));
+    rows.push_back(Measure<vtkVertexNormals>(
+      std::string("vtkVertexNormals ") + vtkVertexNormals::GetWeightingAsString(w), mesh, reps,
+      [w](vtkVertexNormals* f) { f->SetWeighting(w); }, true));
   }
   if (withPolyDataNormals)
   {
-    rows.push_back(Measure<vtkPolyDataNormals>("vtkPolyDataNormals", mesh, std::max(1, reps / 3),
-      [](vtkPolyDataNormals* f) {
+    rows.push_back(Measure<vtkPolyDataNormals>(
+      "vtkPolyDataNormals", mesh, std::max(1, reps / 3),
+      [](vtkPolyDataNormals* f)
+      {
         f->SplittingOff();
         f->ConsistencyOff();
       },

@@ -119,7 +119,8 @@ inline AnalyticMesh Sphere(int nTheta, int nPhi, double jitter = 0.0, double rad
 {
   return SphereTopology(
     nTheta, nPhi, jitter,
-    [radius](double t, double f, double p[3], double n[3]) {
+    [radius](double t, double f, double p[3], double n[3])
+    {
       n[0] = std::sin(f) * std::cos(t);
       n[1] = std::sin(f) * std::sin(t);
       n[2] = std::cos(f);
@@ -131,12 +132,13 @@ inline AnalyticMesh Sphere(int nTheta, int nPhi, double jitter = 0.0, double rad
     jitter > 0 ? "sphere-jittered" : "sphere");
 }
 
-inline AnalyticMesh Ellipsoid(int nTheta, int nPhi, double jitter = 0.0, double a = 1.5,
-  double b = 1.0, double c = 0.6)
+inline AnalyticMesh Ellipsoid(
+  int nTheta, int nPhi, double jitter = 0.0, double a = 1.5, double b = 1.0, double c = 0.6)
 {
   return SphereTopology(
     nTheta, nPhi, jitter,
-    [a, b, c](double t, double f, double p[3], double n[3]) {
+    [a, b, c](double t, double f, double p[3], double n[3])
+    {
       p[0] = a * std::sin(f) * std::cos(t);
       p[1] = b * std::sin(f) * std::sin(t);
       p[2] = c * std::cos(f);
@@ -226,8 +228,8 @@ inline AngularError CompareNormals(vtkDataArray* normals, const std::vector<doub
     // atan2(|v x w|, v . w) is accurate at small angles, unlike acos.
     const double cx = v[1] * x[2] - v[2] * x[1], cy = v[2] * x[0] - v[0] * x[2],
                  cz = v[0] * x[1] - v[1] * x[0];
-    const double ang = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
-                         v[0] * x[0] + v[1] * x[1] + v[2] * x[2]) *
+    const double ang =
+      std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), v[0] * x[0] + v[1] * x[1] + v[2] * x[2]) *
       180.0 / 3.14159265358979323846;
     sum += ang;
     e.Max = ang > e.Max ? ang : e.Max;

@@ -190,7 +190,8 @@ TEST(NormalsCore, PolygonMatchesItsTriangles)
   double angleSum = 0.0;
   int emitted = 0;
   EXPECT_TRUE(PolygonCorners<NormalWeighting::Angle>(4, rel, 1.0f,
-    [&](int, const Vec3<float>& c) {
+    [&](int, const Vec3<float>& c)
+    {
       angleSum += std::sqrt(Dot(Cast<double>(c), Cast<double>(c)));
       ++emitted;
     }));
@@ -198,8 +199,8 @@ TEST(NormalsCore, PolygonMatchesItsTriangles)
   EXPECT_NEAR(angleSum, 2.0 * 3.14159265358979, 1e-5); // interior angles of a quad
   // A degenerate polygon (all points collinear) emits nothing.
   const std::vector<Vec3<double>> line = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } };
-  EXPECT_FALSE(PolygonCorners<NormalWeighting::Area>(4,
-    [&](int i) { return Sub(line[i], line[0]); }, 1.0f, [&](int, const Vec3<float>&) {}));
+  EXPECT_FALSE(PolygonCorners<NormalWeighting::Area>(
+    4, [&](int i) { return Sub(line[i], line[0]); }, 1.0f, [&](int, const Vec3<float>&) {}));
 }
 
 TEST(NormalsCore, FinalizeHandlesCancellationAndOverflow)

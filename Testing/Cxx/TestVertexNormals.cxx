@@ -82,8 +82,7 @@ bool BitwiseEqual(vtkDataArray* a, vtkDataArray* b)
   auto* fa = vtkFloatArray::SafeDownCast(a);
   auto* fb = vtkFloatArray::SafeDownCast(b);
   return fa && fb && fa->GetNumberOfValues() == fb->GetNumberOfValues() &&
-    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) ==
-    0;
+    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) == 0;
 }
 }
 
@@ -143,8 +142,8 @@ TEST(VertexNormals, MaxIsExactOnSpheresAndOthersConverge)
     AnalyticMesh coarse = Sphere(16, 10, jitter), fine = Sphere(64, 34, jitter);
     for (int w : kWeightings)
     {
-      const AngularError ec = CompareNormals(RunFilter(coarse.Mesh, w)->GetPointData()->GetNormals(),
-        coarse.Normals);
+      const AngularError ec =
+        CompareNormals(RunFilter(coarse.Mesh, w)->GetPointData()->GetNormals(), coarse.Normals);
       const AngularError ef =
         CompareNormals(RunFilter(fine.Mesh, w)->GetPointData()->GetNormals(), fine.Normals);
       EXPECT_EQ(ec.Invalid + ef.Invalid, 0);
@@ -189,7 +188,8 @@ TEST(VertexNormals, AreaMatchesVtkTriangleMeshPointNormals)
   ref->SetInputData(m.Mesh);
   ref->Update();
   auto out = RunFilter(m.Mesh, vtkVertexNormals::AREA);
-  EXPECT_LT(MaxAngle(out->GetPointData()->GetNormals(), ref->GetOutput()->GetPointData()->GetNormals()),
+  EXPECT_LT(
+    MaxAngle(out->GetPointData()->GetNormals(), ref->GetOutput()->GetPointData()->GetNormals()),
     1e-5);
 }
 
@@ -206,9 +206,11 @@ TEST(VertexNormals, BitwiseIdenticalForAnyThreadCountAndPointOrder)
     for (int threads : { 2, 3, 8 })
     {
       vtkSMPTools::Initialize(threads);
-      EXPECT_TRUE(BitwiseEqual(ref->GetPointData()->GetNormals(), RunFilter(m.Mesh, w)->GetPointData()->GetNormals()))
+      EXPECT_TRUE(BitwiseEqual(
+        ref->GetPointData()->GetNormals(), RunFilter(m.Mesh, w)->GetPointData()->GetNormals()))
         << vtkVertexNormals::GetWeightingAsString(w) << " threads " << threads;
-      EXPECT_TRUE(BitwiseEqual(refPerm->GetPointData()->GetNormals(), RunFilter(permuted, w)->GetPointData()->GetNormals()))
+      EXPECT_TRUE(BitwiseEqual(refPerm->GetPointData()->GetNormals(),
+        RunFilter(permuted, w)->GetPointData()->GetNormals()))
         << "permuted " << vtkVertexNormals::GetWeightingAsString(w) << " threads " << threads;
     }
     // Renumbering points does not change the order of the sums: same bits after un-permuting.
@@ -231,7 +233,8 @@ TEST(VertexNormals, PolygonsUseNewellNormals)
 {
   // Quads of a UV sphere grid (no pole caps): each area-weighted point normal must equal the
   // normalised sum of its quads' Newell vectors, computed here independently.
-  auto quadSphere = [](int nTheta, int rings, AnalyticMesh& tri) {
+  auto quadSphere = [](int nTheta, int rings, AnalyticMesh& tri)
+  {
     tri = Sphere(nTheta, rings + 2, 0.2);
     vtkNew<vtkCellArray> quads;
     for (int i = 0; i < nTheta; ++i)
@@ -395,7 +398,8 @@ TEST(VertexNormals, VertsAndLinesPassThroughWithOneWarning)
   ASSERT_EQ(cn->GetNumberOfTuples(), m.Mesh->GetNumberOfCells());
   EXPECT_EQ(cn->GetComponent(0, 0), 0.0);
   auto ref = RunFilter(Sphere(12, 8).Mesh, vtkVertexNormals::AREA);
-  EXPECT_TRUE(BitwiseEqual(ref->GetPointData()->GetNormals(), f->GetOutput()->GetPointData()->GetNormals()));
+  EXPECT_TRUE(
+    BitwiseEqual(ref->GetPointData()->GetNormals(), f->GetOutput()->GetPointData()->GetNormals()));
 }
 
 TEST(VertexNormals, ProgressAndTopologyCache)
@@ -405,9 +409,12 @@ TEST(VertexNormals, ProgressAndTopologyCache)
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&progress);
-  cb->SetCallback([](vtkObject* o, unsigned long, void* cd, void*) {
-    static_cast<std::vector<double>*>(cd)->push_back(vtkAlgorithm::SafeDownCast(o)->GetProgress());
-  });
+  cb->SetCallback(
+    [](vtkObject* o, unsigned long, void* cd, void*)
+    {
+      static_cast<std::vector<double>*>(cd)->push_back(
+        vtkAlgorithm::SafeDownCast(o)->GetProgress());
+    });
   f->AddObserver(vtkCommand::ProgressEvent, cb);
   f->SetInputData(m.Mesh);
   f->Update();
@@ -427,7 +434,8 @@ TEST(VertexNormals, ProgressAndTopologyCache)
   f->Update();
   EXPECT_EQ(f->GetNumberOfTopologyBuilds(), 1);
   auto fresh = RunFilter(m.Mesh, vtkVertexNormals::AREA);
-  EXPECT_TRUE(BitwiseEqual(fresh->GetPointData()->GetNormals(), f->GetOutput()->GetPointData()->GetNormals()));
+  EXPECT_TRUE(BitwiseEqual(
+    fresh->GetPointData()->GetNormals(), f->GetOutput()->GetPointData()->GetNormals()));
   // Changing cells invalidates it.
   m.Mesh->GetPolys()->Modified();
   f->Update();

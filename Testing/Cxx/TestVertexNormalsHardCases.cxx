@@ -84,10 +84,10 @@ TEST(HardCases, ZeroAreaTrianglesAddNothing)
   auto cells = FanCells();
   auto base = MakeMesh(pts, cells);
   auto withDegenerate = cells;
-  withDegenerate.push_back({ 1, 5, 1 });             // repeated index
-  withDegenerate.push_back({ 0, 0, 2 });             // repeated index at the apex
-  pts.push_back({ 3, 0, 0 });                        // 6
-  withDegenerate.push_back({ 1, 5, 6 });             // collinear, distinct points
+  withDegenerate.push_back({ 1, 5, 1 }); // repeated index
+  withDegenerate.push_back({ 0, 0, 2 }); // repeated index at the apex
+  pts.push_back({ 3, 0, 0 });            // 6
+  withDegenerate.push_back({ 1, 5, 6 }); // collinear, distinct points
   auto mesh = MakeMesh(pts, withDegenerate);
   auto baseWide = MakeMesh(pts, cells);
   for (int w : kWeightings)
@@ -130,7 +130,8 @@ TEST(HardCases, UnreferencedPointsGetTheDocumentedFallback)
 TEST(HardCases, FacesThatCancelExactly)
 {
   // The same triangle twice with opposite winding: every vertex sum is exactly zero.
-  auto mesh = MakeMesh({ { 0, 0, 0 }, { 1, 0.1, 0.2 }, { 0.2, 1, 0.3 } }, { { 0, 1, 2 }, { 0, 2, 1 } });
+  auto mesh =
+    MakeMesh({ { 0, 0, 0 }, { 1, 0.1, 0.2 }, { 0.2, 1, 0.3 } }, { { 0, 1, 2 }, { 0, 2, 1 } });
   for (int w : kWeightings)
   {
     const Result r = RunFilter(mesh, w);
@@ -147,9 +148,9 @@ TEST(HardCases, NeedleAndCapSlivers)
   // A fan where one face is a needle (angle 1e-7 rad at the apex) and one is a cap (angle near
   // pi): all normals stay unit, finite, and the planar fan keeps the plane's normal exactly.
   const double e = 1e-7;
-  auto mesh = MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, e, 0 }, { 0, 1, 0 }, { -1, 0, 0 },
-                         { 0.5, -e, 0 } },
-    { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 3, 4 }, { 0, 5, 1 } });
+  auto mesh =
+    MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, e, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 0.5, -e, 0 } },
+      { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 3, 4 }, { 0, 5, 1 } });
   // Rotate into a general plane with a double-precision transform.
   vtkNew<vtkTransform> t;
   t->RotateWXYZ(37.0, 0.3, -0.8, 0.5);
@@ -176,7 +177,8 @@ TEST(HardCases, NeedleAndCapSlivers)
 TEST(HardCases, TranslationAndScaleInvariance)
 {
   AnalyticMesh m = Torus(30, 15, 0.2);
-  auto doubles = [](vtkPolyData* in, double s, double offset) {
+  auto doubles = [](vtkPolyData* in, double s, double offset)
+  {
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();
     pts->SetNumberOfPoints(in->GetNumberOfPoints());
@@ -199,8 +201,8 @@ TEST(HardCases, TranslationAndScaleInvariance)
     {
       const Result r = RunFilter(doubles(m.Mesh, sc.first, sc.second), w);
       EXPECT_EQ(r.Fallbacks, 0);
-      EXPECT_LT(MaxAngle(ref.Out->GetPointData()->GetNormals(), r.Out->GetPointData()->GetNormals()),
-        2e-6)
+      EXPECT_LT(
+        MaxAngle(ref.Out->GetPointData()->GetNormals(), r.Out->GetPointData()->GetNormals()), 2e-6)
         << Name(w) << " scale " << sc.first << " offset " << sc.second;
     }
     // Float points scaled (not translated: float cannot hold 1e6 offsets) also agree.
@@ -216,8 +218,8 @@ TEST(HardCases, TranslationAndScaleInvariance)
     tiny->SetPoints(fp);
     tiny->SetPolys(m.Mesh->GetPolys());
     const Result r = RunFilter(tiny, w);
-    EXPECT_LT(MaxAngle(ref.Out->GetPointData()->GetNormals(), r.Out->GetPointData()->GetNormals()),
-      1e-4)
+    EXPECT_LT(
+      MaxAngle(ref.Out->GetPointData()->GetNormals(), r.Out->GetPointData()->GetNormals()), 1e-4)
       << Name(w);
   }
 }
@@ -231,7 +233,8 @@ TEST(HardCases, NonManifoldEdgeAndMixedWinding)
   auto mesh = MakeMesh(p, { { 0, 1, 2 }, { 1, 0, 3 }, { 1, 0, 4 } });
   const Result r = RunFilter(mesh, vtkVertexNormals::AREA);
   EXPECT_EQ(r.Fallbacks, 0);
-  auto area = [&](int a, int b, int c) {
+  auto area = [&](int a, int b, int c)
+  {
     const double u[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
     const double v[3] = { p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2] };
     return std::vector<double>{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
@@ -258,10 +261,11 @@ TEST(HardCases, BadInputGivesAnErrorAndAnEmptyOutput)
     const char* Message;
   };
   std::vector<Case> cases;
-  cases.push_back({ "NaN point", MakeMesh({ { 0, 0, 0 }, { 1, 0, nan }, { 0, 1, 0 } }, { { 0, 1, 2 } }),
-    "non-finite" });
+  cases.push_back({ "NaN point",
+    MakeMesh({ { 0, 0, 0 }, { 1, 0, nan }, { 0, 1, 0 } }, { { 0, 1, 2 } }), "non-finite" });
   cases.push_back({ "Inf point (float)",
-    MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, inf, 0 } }, { { 0, 1, 2 } }, VTK_FLOAT), "non-finite" });
+    MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, inf, 0 } }, { { 0, 1, 2 } }, VTK_FLOAT),
+    "non-finite" });
   cases.push_back({ "id out of range",
     MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 1, 3 } }), "outside" });
   cases.push_back({ "negative id",
