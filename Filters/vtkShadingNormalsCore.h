@@ -37,6 +37,13 @@
 #define VTKSHADING_CORE_SSE2 0
 #endif
 
+// The per-triangle kernels must be inlined into their loops (they are small and hot).
+#if defined(__GNUC__)
+#define VTKSHADING_HOT inline __attribute__((always_inline))
+#else
+#define VTKSHADING_HOT inline
+#endif
+
 namespace vtkShadingCore
 {
 
@@ -112,7 +119,7 @@ inline Vec3<To> Cast(const Vec3<From>& a)
 }
 
 /// atan(t) for t in [0, 1]: odd minimax polynomial of degree 17, |error| <= 1.2e-7 in float.
-inline float AtanUnit(float t)
+VTKSHADING_HOT float AtanUnit(float t)
 {
   const float u = t * t;
   float p = 2.903796104e-03f;
@@ -128,7 +135,7 @@ inline float AtanUnit(float t)
 }
 
 /// atan2(y, x) for y >= 0 (an angle in [0, pi]); (0, 0) gives 0.
-inline float Atan2NonNegative(float y, float x)
+VTKSHADING_HOT float Atan2NonNegative(float y, float x)
 {
   const float ax = std::fabs(x);
   const float hi = ax > y ? ax : y;
@@ -231,7 +238,7 @@ inline bool TriangleCornersPrecise(const Vec3<double>& a, const Vec3<double>& b,
  * Returns false for a degenerate face (it contributes nothing).
  */
 template <NormalWeighting W, typename PT>
-inline bool TriangleCorners(
+VTKSHADING_HOT bool TriangleCorners(
   const Vec3<PT>& p0, const Vec3<PT>& p1, const Vec3<PT>& p2, float scale, Vec3<float> out[3])
 {
   const Vec3<float> a = Cast<float>(Sub(p1, p0));
@@ -414,7 +421,7 @@ inline bool PolygonCorners(int n, RelFn rel, float scale, EmitFn emit)
  * sums), so neither huge nor denormal sums overflow or underflow. FinalizeNormals4 is the SSE
  * twin and gives the same bits.
  */
-inline bool FinalizeNormal(const float sum[3], float l1sum, const float fallback[3], float out[3])
+VTKSHADING_HOT bool FinalizeNormal(const float sum[3], float l1sum, const float fallback[3], float out[3])
 {
   float x = sum[0], y = sum[1], z = sum[2];
   const float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
@@ -446,24 +453,24 @@ inline bool FinalizeNormal(const float sum[3], float l1sum, const float fallback
 #if VTKSHADING_CORE_SSE2
 namespace sse
 {
-inline __m128 Abs(__m128 v)
+VTKSHADING_HOT __m128 Abs(__m128 v)
 {
   return _mm_and_ps(v, _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)));
 }
 /// (v0 + v1) + v2, the summation order of Dot() and L1().
-inline float Sum3(__m128 v)
+VTKSHADING_HOT float Sum3(__m128 v)
 {
   const float x = _mm_cvtss_f32(v);
   const float y = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
   const float z = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
   return (x + y) + z;
 }
-inline float Dot(__m128 a, __m128 b)
+VTKSHADING_HOT float Dot(__m128 a, __m128 b)
 {
   return Sum3(_mm_mul_ps(a, b));
 }
 /// Lanes 0..2 of the cross product, computed with the same operations as Cross().
-inline __m128 Cross(__m128 a, __m128 b)
+VTKSHADING_HOT __m128 Cross(__m128 a, __m128 b)
 {
   const __m128 ayzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
   const __m128 bzxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
@@ -472,7 +479,7 @@ inline __m128 Cross(__m128 a, __m128 b)
   return _mm_sub_ps(_mm_mul_ps(ayzx, bzxy), _mm_mul_ps(azxy, byzx));
 }
 /// (v.x, v.y, v.z, L1(v)): the accumulator update of one contribution.
-inline __m128 WithL1(__m128 v)
+VTKSHADING_HOT __m128 WithL1(__m128 v)
 {
   const __m128 l = _mm_set1_ps(Sum3(Abs(v)));
   const __m128 t = _mm_shuffle_ps(v, l, _MM_SHUFFLE(0, 0, 2, 2));
@@ -483,7 +490,7 @@ inline __m128 FromVec(const Vec3<float>& v)
   return WithL1(_mm_set_ps(0.0f, v.z, v.y, v.x));
 }
 /// AtanUnit on four lanes (same operations).
-inline __m128 AtanUnit(__m128 t)
+VTKSHADING_HOT __m128 AtanUnit(__m128 t)
 {
   const __m128 u = _mm_mul_ps(t, t);
   __m128 p = _mm_set1_ps(2.903796104e-03f);
@@ -497,12 +504,12 @@ inline __m128 AtanUnit(__m128 t)
   p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(9.999999864e-01f));
   return _mm_mul_ps(t, p);
 }
-inline __m128 Select(__m128 mask, __m128 a, __m128 b)
+VTKSHADING_HOT __m128 Select(__m128 mask, __m128 a, __m128 b)
 {
   return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
 }
 /// Atan2NonNegative(y, x) per lane, for y > 0.
-inline __m128 Atan2Positive(__m128 y, __m128 x)
+VTKSHADING_HOT __m128 Atan2Positive(__m128 y, __m128 x)
 {
   const __m128 ax = Abs(x);
   const __m128 hi = _mm_max_ps(ax, y);
@@ -520,7 +527,7 @@ inline __m128 Atan2Positive(__m128 y, __m128 x)
  * bits as the scalar TriangleCorners on the same points (a unit test checks it).
  */
 template <NormalWeighting W>
-inline bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale, __m128 out[3])
+VTKSHADING_HOT bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale, __m128 out[3])
 {
   const __m128 a = _mm_sub_ps(p1, p0);
   const __m128 b = _mm_sub_ps(p2, p0);
@@ -598,7 +605,7 @@ inline bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale, __m128
  * FinalizeNormal for four consecutive accumulators (x, y, z, l1 each, 16-byte aligned), writing
  * 12 packed floats. Returns the number of fallbacks.
  */
-inline int FinalizeNormals4(const float* acc, const float fallback[3], float* out)
+VTKSHADING_HOT int FinalizeNormals4(const float* acc, const float fallback[3], float* out)
 {
   __m128 X = _mm_load_ps(acc), Y = _mm_load_ps(acc + 4), Z = _mm_load_ps(acc + 8),
          L = _mm_load_ps(acc + 12);
