@@ -118,9 +118,29 @@ inline Vec3<To> Cast(const Vec3<From>& a)
   return { static_cast<To>(a.x), static_cast<To>(a.y), static_cast<To>(a.z) };
 }
 
-/// atan(t) for t in [0, 1]: odd minimax polynomial of degree 17, |error| <= 1.2e-7 in float.
+/// One corner's update of a vertex sum: the contribution and its L1 norm (for cancellation tests).
+struct Corner : Vec3<float>
+{
+  float l1;
+};
+
+/// A corner from a contribution vector (its L1 norm computed as (|x| + |y|) + |z|).
+inline Corner MakeCorner(const Vec3<float>& v)
+{
+  return { { v.x, v.y, v.z }, L1(v) };
+}
+
+/// The corner w * v of a vector v whose L1 norm lv is known: L1 becomes lv * w (w >= 0).
+inline Corner ScaledCorner(const Vec3<float>& v, float lv, float w)
+{
+  return { { v.x * w, v.y * w, v.z * w }, lv * w };
+}
+
+/// atan(t) for t in [0, 1]: odd minimax polynomial of degree 17 (|error| <= 1.2e-7 in exact
+/// arithmetic, about 2 float ulps as evaluated).
 VTKSHADING_HOT float AtanUnit(float t)
 {
+  // Horner's scheme: Estrin's would form t^16, which is denormal (and slow) for small t.
   const float u = t * t;
   float p = 2.903796104e-03f;
   p = p * u - 1.628403701e-02f;
@@ -239,7 +259,7 @@ inline bool TriangleCornersPrecise(const Vec3<double>& a, const Vec3<double>& b,
  */
 template <NormalWeighting W, typename PT>
 VTKSHADING_HOT bool TriangleCorners(
-  const Vec3<PT>& p0, const Vec3<PT>& p1, const Vec3<PT>& p2, float scale, Vec3<float> out[3])
+  const Vec3<PT>& p0, const Vec3<PT>& p1, const Vec3<PT>& p2, float scale, Corner out[3])
 {
   const Vec3<float> a = Cast<float>(Sub(p1, p0));
   const Vec3<float> b = Cast<float>(Sub(p2, p0));
@@ -261,20 +281,26 @@ VTKSHADING_HOT bool TriangleCorners(
   if (precise)
   {
     const Vec3<double> d0 = Cast<double>(p0), d1 = Cast<double>(p1), d2 = Cast<double>(p2);
-    return TriangleCornersPrecise<W>(Sub(d1, d0), Sub(d2, d0), Sub(d2, d1), scale, out);
+    Vec3<float> v[3];
+    if (!TriangleCornersPrecise<W>(Sub(d1, d0), Sub(d2, d0), Sub(d2, d1), scale, v))
+    {
+      return false;
+    }
+    out[0] = MakeCorner(v[0]);
+    out[1] = MakeCorner(v[1]);
+    out[2] = MakeCorner(v[2]);
+    return true;
   }
   switch (W)
   {
     case NormalWeighting::Uniform:
     {
-      const Vec3<float> n = Scale(c, 1.0f / std::sqrt(cc));
-      out[0] = out[1] = out[2] = n;
+      out[0] = out[1] = out[2] = MakeCorner(Scale(c, 1.0f / std::sqrt(cc)));
       return true;
     }
     case NormalWeighting::Area:
     {
-      const Vec3<float> v = Scale(c, 0.5f * scale);
-      out[0] = out[1] = out[2] = v;
+      out[0] = out[1] = out[2] = MakeCorner(Scale(c, 0.5f * scale));
       return true;
     }
     case NormalWeighting::Angle:
@@ -283,18 +309,20 @@ VTKSHADING_HOT bool TriangleCorners(
       const Vec3<float> n = Scale(c, 1.0f / len);
       const Vec3<float> e12 = Cast<float>(Sub(p2, p1));
       // |edge_i x edge_j| = |c| at every corner; the dot products give each corner's cosine side.
-      out[0] = Scale(n, Atan2NonNegative(len, Dot(a, b)));
-      out[1] = Scale(n, Atan2NonNegative(len, -Dot(a, e12)));
-      out[2] = Scale(n, Atan2NonNegative(len, Dot(b, e12)));
+      const float ln = L1(n);
+      out[0] = ScaledCorner(n, ln, Atan2NonNegative(len, Dot(a, b)));
+      out[1] = ScaledCorner(n, ln, Atan2NonNegative(len, -Dot(a, e12)));
+      out[2] = ScaledCorner(n, ln, Atan2NonNegative(len, Dot(b, e12)));
       return true;
     }
     case NormalWeighting::Max:
     {
       // c/(|a|^2|b|^2) at corner 0, c/(|a|^2|e|^2) at 1, c/(|b|^2|e|^2) at 2: one division.
       const Vec3<float> cs = Scale(c, scale);
-      out[0] = Scale(cs, ee * inv);
-      out[1] = Scale(cs, bb * inv);
-      out[2] = Scale(cs, aa * inv);
+      const float lc = L1(cs);
+      out[0] = ScaledCorner(cs, lc, ee * inv);
+      out[1] = ScaledCorner(cs, lc, bb * inv);
+      out[2] = ScaledCorner(cs, lc, aa * inv);
       return true;
     }
   }
@@ -304,7 +332,7 @@ VTKSHADING_HOT bool TriangleCorners(
 /// Runtime-dispatched form of TriangleCorners (for tests and non-critical callers).
 template <typename PT>
 inline bool TriangleCorners(NormalWeighting w, const Vec3<PT>& p0, const Vec3<PT>& p1,
-  const Vec3<PT>& p2, float scale, Vec3<float> out[3])
+  const Vec3<PT>& p2, float scale, Corner out[3])
 {
   switch (w)
   {
@@ -421,7 +449,8 @@ inline bool PolygonCorners(int n, RelFn rel, float scale, EmitFn emit)
  * sums), so neither huge nor denormal sums overflow or underflow. FinalizeNormals4 is the SSE
  * twin and gives the same bits.
  */
-VTKSHADING_HOT bool FinalizeNormal(const float sum[3], float l1sum, const float fallback[3], float out[3])
+VTKSHADING_HOT bool FinalizeNormal(
+  const float sum[3], float l1sum, const float fallback[3], float out[3])
 {
   float x = sum[0], y = sum[1], z = sum[2];
   const float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
@@ -581,20 +610,21 @@ VTKSHADING_HOT bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale
       const float len = std::sqrt(cc);
       const __m128 n = _mm_mul_ps(c, _mm_set1_ps(1.0f / len));
       const __m128 e12 = _mm_sub_ps(p2, p1);
-      const __m128 x = _mm_set_ps(1.0f, Dot(b, e12), -Dot(a, e12), Dot(a, b));
-      alignas(16) float t[4];
-      _mm_store_ps(t, Atan2Positive(_mm_set1_ps(len), x));
-      out[0] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[0])));
-      out[1] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[1])));
-      out[2] = WithL1(_mm_mul_ps(n, _mm_set1_ps(t[2])));
+      // Lane 3 is unused; x = len there keeps it away from denormals.
+      const __m128 x = _mm_set_ps(len, Dot(b, e12), -Dot(a, e12), Dot(a, b));
+      const __m128 t = Atan2Positive(_mm_set1_ps(len), x);
+      const __m128 nl = WithL1(n); // (n, L1(n)): one multiply per corner scales both
+      out[0] = _mm_mul_ps(nl, _mm_shuffle_ps(t, t, _MM_SHUFFLE(0, 0, 0, 0)));
+      out[1] = _mm_mul_ps(nl, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 1, 1, 1)));
+      out[2] = _mm_mul_ps(nl, _mm_shuffle_ps(t, t, _MM_SHUFFLE(2, 2, 2, 2)));
       return true;
     }
     case NormalWeighting::Max:
     {
-      const __m128 cs = _mm_mul_ps(c, _mm_set1_ps(scale));
-      out[0] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(ee * inv)));
-      out[1] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(bb * inv)));
-      out[2] = WithL1(_mm_mul_ps(cs, _mm_set1_ps(aa * inv)));
+      const __m128 cs = WithL1(_mm_mul_ps(c, _mm_set1_ps(scale)));
+      out[0] = _mm_mul_ps(cs, _mm_set1_ps(ee * inv));
+      out[1] = _mm_mul_ps(cs, _mm_set1_ps(bb * inv));
+      out[2] = _mm_mul_ps(cs, _mm_set1_ps(aa * inv));
       return true;
     }
   }

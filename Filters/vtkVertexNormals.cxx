@@ -95,12 +95,12 @@ inline bool InBlock(vtkIdType id, vtkIdType b0, vtkIdType bn)
   return static_cast<uint64_t>(id - b0) < static_cast<uint64_t>(bn);
 }
 
-inline void Add(Accumulator& a, const Vec3<float>& c)
+inline void Add(Accumulator& a, const vtkShadingCore::Corner& c)
 {
   a.X += c.x;
   a.Y += c.y;
   a.Z += c.z;
-  a.L1 += vtkShadingCore::L1(c);
+  a.L1 += c.l1;
 }
 
 // Computes the analysis of polys chunks: masks, triangle-only flags and id validity.
@@ -254,7 +254,7 @@ struct BlockWorker
       return;
     }
 #endif
-    Vec3<float> c[3];
+    vtkShadingCore::Corner c[3];
     for (vtkIdType t = c0; t < c1; ++t)
     {
       const TIdT* tri = conn + 3 * t;
@@ -322,7 +322,7 @@ struct BlockWorker
       {
         if (InBlock(ids[i], b0, bn))
         {
-          Add(acc[ids[i] - b0], v);
+          Add(acc[ids[i] - b0], vtkShadingCore::MakeCorner(v));
         }
       };
       if (!vtkShadingCore::PolygonCorners<W>(n, rel, this->Scale, emit))

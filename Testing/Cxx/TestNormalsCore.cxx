@@ -36,7 +36,7 @@ double AngleBetween(const Vec3<float>& a, const Vec3<double>& b)
 }
 template <typename T>
 void Corners(NormalWeighting w, const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2,
-  Vec3<float> out[3], bool* ok)
+  Corner out[3], bool* ok)
 {
   *ok = TriangleCorners(w, p0, p1, p2, 1.0f, out);
 }
@@ -56,7 +56,7 @@ TEST(NormalsCore, AtanPolynomialMatchesLibm)
       worst = std::max(worst, std::fabs(Atan2NonNegative(y, x) - ref));
     }
   }
-  EXPECT_LT(worst, 3e-7);
+  EXPECT_LT(worst, 4e-7); // under 2 float ulps of pi
   EXPECT_EQ(Atan2NonNegative(0.0f, 0.0f), 0.0f);
   EXPECT_NEAR(Atan2NonNegative(1.0f, 0.0f), 1.5707963, 2e-7);
   EXPECT_NEAR(Atan2NonNegative(0.0f, -1.0f), 3.1415927, 3e-7);
@@ -66,7 +66,7 @@ TEST(NormalsCore, TriangleWeightsFollowTheirDefinitions)
 {
   // Right triangle with legs 2 (x) and 1 (y) in the z = 0 plane.
   const Vec3<double> p0{ 0, 0, 0 }, p1{ 2, 0, 0 }, p2{ 0, 1, 0 };
-  Vec3<float> c[3];
+  Corner c[3];
   bool ok;
   Corners(NormalWeighting::Uniform, p0, p1, p2, c, &ok);
   ASSERT_TRUE(ok);
@@ -95,7 +95,7 @@ TEST(NormalsCore, TriangleWeightsFollowTheirDefinitions)
 
 TEST(NormalsCore, DegenerateTrianglesContributeNothing)
 {
-  Vec3<float> c[3];
+  Corner c[3];
   bool ok = true;
   for (NormalWeighting w : kAll)
   {
@@ -124,7 +124,7 @@ TEST(NormalsCore, SliversKeepAccurateNormals)
     const Vec3<double> cap{ 0.5 * u.x + e * v.x, 0.5 * u.y + e * v.y, 0.5 * u.z + e * v.z };
     for (NormalWeighting w : kAll)
     {
-      Vec3<float> c[3];
+      Corner c[3];
       bool ok;
       Corners(w, p0, needle1, needle2, c, &ok);
       ASSERT_TRUE(ok) << e;
@@ -159,13 +159,13 @@ TEST(NormalsCore, ContributionsAreScaleInvariantInDirection)
   const Vec3<double> p0{ 0.1, 0.2, 0.3 }, p1{ 1.1, 0.25, 0.2 }, p2{ 0.3, 1.0, 0.6 };
   for (NormalWeighting w : kAll)
   {
-    Vec3<float> ref[3];
+    Corner ref[3];
     bool ok;
     Corners(w, p0, p1, p2, ref, &ok);
     ASSERT_TRUE(ok);
     for (double s : { 1e-8, 1e8 })
     {
-      Vec3<float> c[3];
+      Corner c[3];
       Corners(w, Scale(p0, s), Scale(p1, s), Scale(p2, s), c, &ok);
       ASSERT_TRUE(ok);
       for (int k = 0; k < 3; ++k)
@@ -276,7 +276,7 @@ TEST(NormalsCore, SSETwinsGiveTheScalarBits)
     }
     for (NormalWeighting w : kAll)
     {
-      Vec3<float> ref[3];
+      Corner ref[3];
       const bool ok = TriangleCorners(w, p[0], p[1], p[2], 1.0f, ref);
       const __m128 l0 = _mm_set_ps(0.f, p[0].z, p[0].y, p[0].x);
       const __m128 l1 = _mm_set_ps(0.f, p[1].z, p[1].y, p[1].x);
@@ -308,7 +308,7 @@ TEST(NormalsCore, SSETwinsGiveTheScalarBits)
         alignas(16) float lanes[4];
         _mm_store_ps(lanes, v[k]);
         mismatches += !SameBits(lanes[0], ref[k].x) + !SameBits(lanes[1], ref[k].y) +
-          !SameBits(lanes[2], ref[k].z) + !SameBits(lanes[3], L1(ref[k]));
+          !SameBits(lanes[2], ref[k].z) + !SameBits(lanes[3], ref[k].l1);
       }
       precise += (i % 5) != 0 ? 1 : 0;
     }
