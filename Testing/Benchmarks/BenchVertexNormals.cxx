@@ -14,6 +14,7 @@
  *
  * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N]
  */
+#include "vtkShadingTestMeshes.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkCellArray.h"
@@ -63,44 +64,6 @@ struct Row
   std::string Method;
   double Cold, Warm, WarmNoCache;
 };
-
-vtkSmartPointer<vtkPolyData> Permuted(vtkPolyData* in)
-{
-  const vtkIdType n = in->GetNumberOfPoints();
-  std::vector<vtkIdType> perm(n);
-  std::iota(perm.begin(), perm.end(), 0);
-  uint64_t s = 0x2545F4914F6CDD1Dull;
-  for (vtkIdType i = n - 1; i > 0; --i)
-  {
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    std::swap(perm[i], perm[s % static_cast<uint64_t>(i + 1)]);
-  }
-  vtkNew<vtkPoints> pts;
-  pts->SetDataType(in->GetPoints()->GetDataType());
-  pts->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    pts->SetPoint(perm[i], in->GetPoint(i));
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(in->GetNumberOfPolys(), in->GetPolys()->GetNumberOfConnectivityIds());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < in->GetNumberOfPolys(); ++c)
-  {
-    in->GetPolys()->GetCellAtId(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      ids->SetId(k, perm[ids->GetId(k)]);
-    }
-    polys->InsertNextCell(ids);
-  }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(pts);
-  out->SetPolys(polys);
-  return out;
-}
 
 template <typename Filter>
 Row Measure(const std::string& name, vtkPolyData* mesh, int reps,
@@ -224,7 +187,8 @@ int main(int argc, char* argv[])
   sphere->Update();
   Bench("vtkSphereSource " + std::to_string(res) + "x" + std::to_string(res), sphere->GetOutput(),
     reps, true);
-  Bench("same sphere, points randomly renumbered", Permuted(sphere->GetOutput()), reps, false);
+  Bench("same sphere, points randomly renumbered",
+    vtkShadingTest::PermutePoints(sphere->GetOutput()), reps, false);
 
   vtkNew<vtkPLYReader> reader;
   reader->SetFileName(VTKSHADING_DATA_DIR "/bunny.ply");

@@ -16,6 +16,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vtkShadingTest
@@ -44,6 +46,16 @@ inline double Jitter(uint64_t i, uint64_t salt)
   x *= 0xD6E8FEB86659FD93ull;
   x ^= x >> 29;
   return static_cast<double>(x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+/// Appends the quad (a, b, c, d) as the triangles (a, b, d) and (d, b, c).
+inline void InsertQuadAsTriangles(
+  vtkCellArray* polys, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d)
+{
+  const vtkIdType t1[3] = { a, b, d };
+  const vtkIdType t2[3] = { d, b, c };
+  polys->InsertNextCell(3, t1);
+  polys->InsertNextCell(3, t2);
 }
 
 /**
@@ -101,12 +113,7 @@ AnalyticMesh SphereTopology(int nTheta, int nPhi, double jitter, MapFn map, cons
   {
     for (int j = 0; j + 1 < rings; ++j)
     {
-      const vtkIdType a = ring(i, j), b = ring(i, j + 1), c = ring(i + 1, j + 1),
-                      d = ring(i + 1, j);
-      const vtkIdType t1[3] = { a, b, d };
-      const vtkIdType t2[3] = { d, b, c };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
+      InsertQuadAsTriangles(polys, ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j));
     }
   }
   m.Mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -185,20 +192,65 @@ inline AnalyticMesh Torus(int nU, int nV, double jitter = 0.0, double R = 1.0, d
   {
     for (int j = 0; j < nV; ++j)
     {
+      // Quad (u, v) -> (u+1, v) -> (u+1, v+1) -> (u, v+1), outward for the torus.
       const vtkIdType a = static_cast<vtkIdType>(i) * nV + j;
       const vtkIdType b = static_cast<vtkIdType>((i + 1) % nU) * nV + j;
       const vtkIdType c = static_cast<vtkIdType>((i + 1) % nU) * nV + (j + 1) % nV;
       const vtkIdType d = static_cast<vtkIdType>(i) * nV + (j + 1) % nV;
-      const vtkIdType t1[3] = { a, b, c };
-      const vtkIdType t2[3] = { a, c, d };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
+      InsertQuadAsTriangles(polys, b, c, d, a);
     }
   }
   m.Mesh = vtkSmartPointer<vtkPolyData>::New();
   m.Mesh->SetPoints(pts);
   m.Mesh->SetPolys(polys);
   return m;
+}
+
+/**
+ * A copy of `in` (points and polys) whose points are renumbered by a fixed pseudo-random
+ * permutation: new id perm[i] holds old point i. The cells keep their order.
+ */
+inline vtkSmartPointer<vtkPolyData> PermutePoints(
+  vtkPolyData* in, std::vector<vtkIdType>* permOut = nullptr)
+{
+  const vtkIdType n = in->GetNumberOfPoints();
+  std::vector<vtkIdType> perm(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    perm[i] = i;
+  }
+  for (vtkIdType i = n - 1; i > 0; --i)
+  {
+    const vtkIdType j = static_cast<vtkIdType>((Jitter(i, 7) + 1.0) * 0.5 * (i + 1)) % (i + 1);
+    std::swap(perm[i], perm[j]);
+  }
+  vtkNew<vtkPoints> pts;
+  pts->SetDataType(in->GetPoints()->GetDataType());
+  pts->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pts->SetPoint(perm[i], in->GetPoint(i));
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(in->GetNumberOfPolys(), in->GetPolys()->GetNumberOfConnectivityIds());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < in->GetPolys()->GetNumberOfCells(); ++c)
+  {
+    in->GetPolys()->GetCellAtId(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      ids->SetId(k, perm[ids->GetId(k)]);
+    }
+    polys->InsertNextCell(ids);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(pts);
+  out->SetPolys(polys);
+  if (permOut)
+  {
+    *permOut = std::move(perm);
+  }
+  return out;
 }
 
 /// Mean and max angle (degrees) between a computed normal array and the exact normals.

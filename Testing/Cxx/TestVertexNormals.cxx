@@ -42,41 +42,6 @@ vtkSmartPointer<vtkPolyData> RunFilter(vtkPolyData* in, int weighting, bool cell
   return out;
 }
 
-// A copy of `in` whose points are renumbered by a fixed pseudo-random permutation.
-vtkSmartPointer<vtkPolyData> Permute(vtkPolyData* in, std::vector<vtkIdType>& perm)
-{
-  const vtkIdType n = in->GetNumberOfPoints();
-  perm.resize(n);
-  std::iota(perm.begin(), perm.end(), 0);
-  for (vtkIdType i = n - 1; i > 0; --i)
-  {
-    const vtkIdType j = static_cast<vtkIdType>((Jitter(i, 7) + 1.0) * 0.5 * (i + 1)) % (i + 1);
-    std::swap(perm[i], perm[j]);
-  }
-  vtkNew<vtkPoints> pts;
-  pts->SetDataType(in->GetPoints()->GetDataType());
-  pts->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    pts->SetPoint(perm[i], in->GetPoint(i));
-  }
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < in->GetPolys()->GetNumberOfCells(); ++c)
-  {
-    in->GetPolys()->GetCellAtId(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      ids->SetId(k, perm[ids->GetId(k)]);
-    }
-    polys->InsertNextCell(ids);
-  }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(pts);
-  out->SetPolys(polys);
-  return out;
-}
-
 bool BitwiseEqual(vtkDataArray* a, vtkDataArray* b)
 {
   auto* fa = vtkFloatArray::SafeDownCast(a);
@@ -197,7 +162,7 @@ TEST(VertexNormals, BitwiseIdenticalForAnyThreadCountAndPointOrder)
 {
   AnalyticMesh m = Sphere(300, 152, 0.2); // ~90k points: many blocks
   std::vector<vtkIdType> perm;
-  auto permuted = Permute(m.Mesh, perm);
+  auto permuted = PermutePoints(m.Mesh, &perm);
   for (int w : kWeightings)
   {
     vtkSMPTools::Initialize(1);
