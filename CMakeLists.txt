@@ -27,7 +27,10 @@ if (VTKSHADING_SANITIZE)
 endif ()
 
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-  CommonSystem)
+  CommonMath CommonSystem RenderingCore RenderingOpenGL2)
+# The shading core (Rendering/vtkBlinnPhongCore.h) uses GLM; the CPU reference renderer Embree.
+find_package(glm REQUIRED)
+find_package(embree 3 REQUIRED)
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module"

@@ -10,7 +10,9 @@ target_compile_definitions(vtkshading_testcommon INTERFACE
 set(_vtkshading_unit_tests
   TestNormalsCore
   TestVertexNormals
-  TestVertexNormalsHardCases)
+  TestVertexNormalsHardCases
+  TestBlinnPhongCore
+  TestShadingReference)
 foreach (_test IN LISTS _vtkshading_unit_tests)
   add_executable(${_test} Cxx/${_test}.cxx)
   target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkShadingReference.h
+ * @brief  VTK-free CPU reference renderer of the three shading frequencies (Embree + GLM).
+ *
+ * The test oracle of vtkBlinnPhongPass, and a renderer for machines without OpenGL. One Embree
+ * primary ray through each pixel centre finds the triangle and its barycentrics; the colour then
+ * comes from vtkBlinnPhongCore.h:
+ *
+ * - Face: the model once per triangle, at its centroid, with its face normal;
+ * - Vertex: the model at the triangle's three vertices with their normals, the colours
+ *   interpolated with the hit's barycentrics (perspective-correct, as a GPU does);
+ * - Fragment: normals and positions interpolated, the model at the hit point.
+ *
+ * Two-sided lighting as VTK's: a normal that faces away from the eye is flipped. Face and
+ * Fragment flip when the triangle faces away (the GPU's gl_FrontFacing); Vertex flips each vertex
+ * normal that faces away from the eye (a vertex stage cannot know the triangle). A zero-length
+ * interpolated normal falls back to the face normal.
+ *
+ * Geometry is re-centred on its bounding-box centre in double before it goes to Embree as float,
+ * with the 16 bytes of readable padding Embree needs after shared vertex buffers; hit points are
+ * rebuilt in double from the barycentrics. Rays with a non-finite origin or direction are never
+ * traced (Debian's Embree aborts on them); such pixels get the background and are counted.
+ */
+#ifndef vtkShadingReference_h
+#define vtkShadingReference_h
+
+#include "vtkBlinnPhongCore.h"
+#include "vtkShadingModule.h" // for export macro
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace vtkShadingCore
+{
+
+enum class ShadingFrequency : int
+{
+  Face = 0,
+  Vertex = 1,
+  Fragment = 2
+};
+
+/// One lit mesh in world coordinates.
+struct ReferenceMesh
+{
+  std::vector<glm::dvec3> Points;
+  std::vector<glm::dvec3> Normals; ///< unit vertex normals, one per point
+  std::vector<glm::u32vec3> Triangles;
+  BlinnPhongMaterial Material;
+};
+
+/// A VTK-style perspective camera (ViewAngle is the vertical angle in degrees).
+struct ReferenceCamera
+{
+  glm::dvec3 Position{ 0.0, 0.0, 1.0 };
+  glm::dvec3 FocalPoint{ 0.0 };
+  glm::dvec3 ViewUp{ 0.0, 1.0, 0.0 };
+  double ViewAngle = 30.0;
+};
+
+/// An image with its origin at the bottom-left pixel, as VTK's.
+struct ReferenceImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> RGB;        ///< 3 per pixel, clamped to [0, 1]
+  std::vector<int32_t> Triangle; ///< the hit triangle (in the concatenated list), -1 for none
+  std::vector<int32_t> Mesh;     ///< the hit mesh, -1 for none
+  long long SkippedRays = 0;     ///< rays not traced because they were not finite
+  long long Rays = 0;
+
+  const float* Pixel(int i, int j) const
+  {
+    return &this->RGB[3 * (static_cast<size_t>(j) * this->Width + i)];
+  }
+  int32_t TriangleAt(int i, int j) const
+  {
+    return this->Triangle[static_cast<size_t>(j) * this->Width + i];
+  }
+};
+
+struct ReferenceScene
+{
+  std::vector<ReferenceMesh> Meshes;
+  std::vector<BlinnPhongLight> Lights; ///< in world coordinates
+  glm::dvec3 Ambient{ 0.0 };           ///< the scene's Ia
+  glm::dvec3 Background{ 0.0 };
+  BlinnPhongTerms Terms;
+  double MinDistance = kDefaultMinDistance;
+};
+
+class VTKSHADING_EXPORT ReferenceRenderer
+{
+public:
+  ReferenceRenderer();
+  ~ReferenceRenderer();
+  ReferenceRenderer(const ReferenceRenderer&) = delete;
+  ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+  /// Builds the Embree scene of `scene`'s meshes (call again when geometry changes).
+  void SetScene(const ReferenceScene& scene);
+
+  /// Renders the scene as the GPU would at this frequency.
+  ReferenceImage Render(
+    const ReferenceCamera& camera, int width, int height, ShadingFrequency frequency) const;
+
+  /// The colour a Face-frequency triangle gets (index into the concatenated triangle list).
+  glm::dvec3 FaceColor(int32_t triangle, const glm::dvec3& eye) const;
+
+  int GetNumberOfBVHBuilds() const { return this->BVHBuilds; }
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  int BVHBuilds = 0;
+};
+
+} // namespace vtkShadingCore
+
+#endif
