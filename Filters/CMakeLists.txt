@@ -1,6 +1,7 @@
 # The vtkShading::Shading module's library (described by the top-level vtk.module).
 set(_vtkshading_classes
-  vtkVertexNormals)
+  vtkVertexNormals
+  ../Rendering/vtkShadingReferenceRenderer)
 # The VTK-free cores are installed but not wrapped (VTK's wrapping tools cannot parse GLM).
 set(_vtkshading_nowrap_headers
   vtkShadingNormalsCore.h

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersGeneral FiltersSources FiltersModeling IOPLY
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 FiltersCore FiltersGeneral FiltersSources FiltersModeling IOPLY
   CommonTransforms)
 
 add_library(vtkshading_testcommon INTERFACE)
@@ -12,12 +12,15 @@ set(_vtkshading_unit_tests
   TestVertexNormals
   TestVertexNormalsHardCases
   TestBlinnPhongCore
-  TestShadingReference)
+  TestShadingReference
+  TestShadingReferenceRenderer)
 foreach (_test IN LISTS _vtkshading_unit_tests)
   add_executable(${_test} Cxx/${_test}.cxx)
   target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon
-    GTest::gtest_main VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::CommonTransforms VTK::FiltersGeneral)
+    GTest::gtest_main VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::CommonTransforms VTK::FiltersGeneral
+    VTK::RenderingCore)
   target_compile_options(${_test} PRIVATE -ffp-contract=off)
+  vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2)
   add_test(NAME ${_test} COMMAND ${_test})
   set_tests_properties(${_test} PROPERTIES LABELS "unit")
 endforeach ()

@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkShadingReferenceRenderer.h"
+
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMapper.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShadingReference.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkShadingReferenceRenderer);
+
+namespace
+{
+using glm::dvec3;
+
+dvec3 V3(const double v[3])
+{
+  return { v[0], v[1], v[2] };
+}
+
+dvec3 TransformPoint(vtkMatrix4x4* m, const dvec3& p)
+{
+  const double in[4] = { p.x, p.y, p.z, 1.0 };
+  double out[4];
+  m->MultiplyPoint(in, out);
+  return dvec3(out[0], out[1], out[2]) / out[3];
+}
+
+// A lit actor's triangles in world coordinates.
+bool AddActor(vtkActor* actor, std::vector<vtkShadingCore::ReferenceMesh>& meshes)
+{
+  vtkMapper* mapper = actor->GetMapper();
+  vtkPolyData* pd = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
+  vtkProperty* prop = actor->GetProperty();
+  if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() == 0 || !prop->GetLighting())
+  {
+    return false;
+  }
+  if (prop->GetRepresentation() != VTK_SURFACE)
+  {
+    return false;
+  }
+  vtkNew<vtkMatrix4x4> m;
+  actor->GetMatrix(m);
+  // Normal matrix: inverse transpose of the upper 3x3.
+  vtkNew<vtkMatrix3x3> nm;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      nm->SetElement(i, j, m->GetElement(i, j));
+    }
+  }
+  nm->Invert();
+  nm->Transpose();
+
+  vtkShadingCore::ReferenceMesh mesh;
+  const vtkIdType n = pd->GetNumberOfPoints();
+  mesh.Points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    mesh.Points[i] = TransformPoint(m, V3(p));
+  }
+  vtkDataArray* normals = pd->GetPointData()->GetNormals();
+  const bool hasNormals = normals && normals->GetNumberOfTuples() == n;
+  mesh.Normals.assign(n, dvec3(0.0));
+  if (hasNormals)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double v[3], w[3];
+      normals->GetTuple(i, v);
+      nm->MultiplyPoint(v, w);
+      mesh.Normals[i] = vtkShadingCore::SafeNormalize(V3(w), dvec3(0.0));
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    mesh.Triangles.push_back(
+      { static_cast<unsigned>(a), static_cast<unsigned>(b), static_cast<unsigned>(c) });
+  };
+  vtkCellArray* polys = pd->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      addTri(ids->GetId(0), ids->GetId(k), ids->GetId(k + 1));
+    }
+  }
+  vtkCellArray* strips = pd->GetStrips();
+  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
+  {
+    strips->GetCellAtId(c, ids);
+    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
+    {
+      if (k & 1)
+      {
+        addTri(ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2));
+      }
+      else
+      {
+        addTri(ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2));
+      }
+    }
+  }
+  if (!hasNormals)
+  {
+    // No point normals: each point gets zero, so the face normal is used everywhere.
+    mesh.Normals.assign(n, dvec3(0.0));
+  }
+  const dvec3 ac = V3(prop->GetAmbientColor()), dc = V3(prop->GetDiffuseColor()),
+              sc = V3(prop->GetSpecularColor());
+  mesh.Material.Ambient = prop->GetAmbient() * ac;
+  mesh.Material.Diffuse = prop->GetDiffuse() * dc;
+  mesh.Material.Specular = prop->GetSpecular() * sc;
+  mesh.Material.Power = prop->GetSpecularPower();
+  meshes.push_back(std::move(mesh));
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkShadingReferenceRenderer::vtkShadingReferenceRenderer() = default;
+vtkShadingReferenceRenderer::~vtkShadingReferenceRenderer() = default;
+
+//------------------------------------------------------------------------------
+bool vtkShadingReferenceRenderer::Render(
+  vtkRenderer* ren, int width, int height, vtkImageData* image, vtkImageData* triangleIds)
+{
+  if (!ren || !image || width <= 0 || height <= 0)
+  {
+    vtkErrorMacro(<< "Render needs a renderer, an output image and a positive size (got " << width
+                  << " x " << height << ").");
+    return false;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  if (cam->GetParallelProjection())
+  {
+    vtkErrorMacro(<< "Parallel projection is not supported by the reference renderer.");
+    return false;
+  }
+  vtkShadingCore::ReferenceScene scene;
+  vtkActorCollection* actors = ren->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    if (a->GetVisibility())
+    {
+      AddActor(a, scene.Meshes);
+    }
+  }
+  scene.Ambient = V3(ren->GetAmbient());
+  scene.Background = V3(ren->GetBackground());
+
+  // Lights in world coordinates.
+  vtkNew<vtkMatrix4x4> camToWorld;
+  camToWorld->DeepCopy(cam->GetViewTransformMatrix());
+  camToWorld->Invert();
+  vtkLightCollection* lights = ren->GetLights();
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+    {
+      continue;
+    }
+    dvec3 pos = V3(light->GetPosition()), focal = V3(light->GetFocalPoint());
+    if (light->LightTypeIsHeadlight())
+    {
+      pos = V3(cam->GetPosition());
+      focal = V3(cam->GetFocalPoint());
+    }
+    else if (light->LightTypeIsCameraLight())
+    {
+      pos = TransformPoint(camToWorld, pos);
+      focal = TransformPoint(camToWorld, focal);
+    }
+    else if (vtkMatrix4x4* lm = light->GetTransformMatrix())
+    {
+      pos = TransformPoint(lm, pos);
+      focal = TransformPoint(lm, focal);
+    }
+    vtkShadingCore::BlinnPhongLight l;
+    l.DiffuseI = light->GetIntensity() * V3(light->GetDiffuseColor());
+    l.SpecularI = light->GetIntensity() * V3(light->GetSpecularColor());
+    l.Positional = light->GetPositional() != 0;
+    const dvec3 axis = focal - pos;
+    const double al = std::sqrt(glm::dot(axis, axis));
+    if (l.Positional)
+    {
+      l.Position = pos;
+      l.Mode = this->Falloff == VTK_ATTENUATION ? vtkShadingCore::Falloff::VTKAttenuation
+                                                : vtkShadingCore::Falloff::InverseSquare;
+      l.Attenuation = V3(light->GetAttenuationValues());
+      if (light->GetConeAngle() < 90.0 && al > 0.0)
+      {
+        l.Spot = true;
+        l.SpotDirection = axis / al;
+        l.CosCone = std::cos(light->GetConeAngle() * 3.14159265358979323846 / 180.0);
+        l.SpotExponent = light->GetExponent();
+      }
+    }
+    else
+    {
+      l.ToLight = al > 0.0 ? -axis / al : dvec3(0.0, 0.0, 1.0);
+    }
+    scene.Lights.push_back(l);
+  }
+
+  vtkShadingCore::ReferenceRenderer renderer;
+  renderer.SetScene(scene);
+  ++this->NumberOfBVHBuilds;
+  vtkShadingCore::ReferenceCamera rc;
+  rc.Position = V3(cam->GetPosition());
+  rc.FocalPoint = V3(cam->GetFocalPoint());
+  rc.ViewUp = V3(cam->GetViewUp());
+  rc.ViewAngle = cam->GetViewAngle();
+  const vtkShadingCore::ReferenceImage img = renderer.Render(
+    rc, width, height, static_cast<vtkShadingCore::ShadingFrequency>(this->Frequency));
+
+  image->SetDimensions(width, height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  unsigned char* px = static_cast<unsigned char*>(image->GetScalarPointer());
+  const size_t n = static_cast<size_t>(width) * height;
+  for (size_t i = 0; i < 3 * n; ++i)
+  {
+    // Round to the nearest 8-bit value as a framebuffer does.
+    px[i] = static_cast<unsigned char>(std::lround(img.RGB[i] * 255.0f));
+  }
+  if (triangleIds)
+  {
+    triangleIds->SetDimensions(width, height, 1);
+    triangleIds->AllocateScalars(VTK_INT, 1);
+    int* ids = static_cast<int*>(triangleIds->GetScalarPointer());
+    for (size_t i = 0; i < n; ++i)
+    {
+      ids[i] = img.Triangle[i];
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* freq[] = { "Face", "Vertex", "Fragment" };
+  os << indent << "Frequency: " << freq[this->Frequency] << "\n";
+  os << indent
+     << "Falloff: " << (this->Falloff == VTK_ATTENUATION ? "VTKAttenuation" : "InverseSquare")
+     << "\n";
+  os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
+}

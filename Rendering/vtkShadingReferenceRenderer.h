@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkShadingReferenceRenderer
+ * @brief   CPU reference image of a vtkRenderer's scene at a shading frequency.
+ *
+ * A thin VTK adapter over vtkShadingReference.h (Embree primary rays + vtkBlinnPhongCore.h):
+ * it reads a vtkRenderer's visible lit actors (their poly data, actor matrices, vtkProperty
+ * materials and point normals), its camera, lights and ambient, and renders the image that
+ * vtkBlinnPhongPass must produce, without OpenGL. It is the test oracle of the render pass and a
+ * renderer for machines without a display.
+ *
+ * Conventions (the same as vtkBlinnPhongPass):
+ * - materials: Ambient x AmbientColor, Diffuse x DiffuseColor, Specular x SpecularColor,
+ *   SpecularPower; the renderer's Ambient is Ia;
+ * - lights: I = Intensity x DiffuseColor (diffuse term) and x SpecularColor (specular term);
+ *   headlights and camera lights follow the camera; positional lights fall off as 1/r^2, or with
+ *   VTK's attenuation values when FalloffToVTKAttenuation is set; spot cones as VTK's;
+ * - point normals come from the active point normals (transformed by the actor's normal
+ *   matrix); a mesh without them uses its face normals;
+ * - polygons are fanned into triangles; strips are split; vertices and lines are ignored.
+ *
+ * Not supported (reported with vtkErrorMacro, the image is then empty): parallel projection.
+ * Scalar colouring and textures are ignored (the property colours are used).
+ */
+#ifndef vtkShadingReferenceRenderer_h
+#define vtkShadingReferenceRenderer_h
+
+#include "vtkObject.h"
+#include "vtkShadingModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkImageData;
+class vtkRenderer;
+
+class VTKSHADING_EXPORT vtkShadingReferenceRenderer : public vtkObject
+{
+public:
+  static vtkShadingReferenceRenderer* New();
+  vtkTypeMacro(vtkShadingReferenceRenderer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FrequencyType
+  {
+    FACE = 0,
+    VERTEX = 1,
+    FRAGMENT = 2
+  };
+  enum FalloffType
+  {
+    INVERSE_SQUARE = 0,
+    VTK_ATTENUATION = 1
+  };
+
+  ///@{
+  /// Shading frequency. Default FRAGMENT.
+  vtkSetClampMacro(Frequency, int, FACE, FRAGMENT);
+  vtkGetMacro(Frequency, int);
+  void SetFrequencyToFace() { this->SetFrequency(FACE); }
+  void SetFrequencyToVertex() { this->SetFrequency(VERTEX); }
+  void SetFrequencyToFragment() { this->SetFrequency(FRAGMENT); }
+  ///@}
+
+  ///@{
+  /// Falloff of positional lights. Default INVERSE_SQUARE (the seed's 1/r^2).
+  vtkSetClampMacro(Falloff, int, INVERSE_SQUARE, VTK_ATTENUATION);
+  vtkGetMacro(Falloff, int);
+  ///@}
+
+  /**
+   * Renders `renderer`'s scene at width x height into `image` (unsigned char RGB, origin at the
+   * bottom-left as VTK's images). Returns false (with an error) when it cannot.
+   * `triangleIds`, if given, receives one int per pixel: the hit triangle, or -1.
+   */
+  bool Render(vtkRenderer* renderer, int width, int height, vtkImageData* image,
+    vtkImageData* triangleIds = nullptr);
+
+  /// Number of Embree scene builds since this object was created.
+  vtkGetMacro(NumberOfBVHBuilds, int);
+
+protected:
+  vtkShadingReferenceRenderer();
+  ~vtkShadingReferenceRenderer() override;
+
+  int Frequency = FRAGMENT;
+  int Falloff = INVERSE_SQUARE;
+  int NumberOfBVHBuilds = 0;
+
+private:
+  vtkShadingReferenceRenderer(const vtkShadingReferenceRenderer&) = delete;
+  void operator=(const vtkShadingReferenceRenderer&) = delete;
+};
+
+#endif
