@@ -21,7 +21,10 @@
  *   default), so I/r^2 stays finite; a light exactly at the point (r = 0) has no direction and adds
  *   nothing;
  * - a zero-length interpolated normal: the caller's fallback (the face normal) is used;
- * - every result is finite; Clamp01() gives the displayed value.
+ * - every result is finite; Clamp01() gives the displayed value;
+ * - shadows and ambient occlusion, when a ray tracer provides them (Visibility), multiply each
+ *   light's diffuse and specular terms by its visibility and the ambient term by the unoccluded
+ *   fraction.
  */
 #ifndef vtkBlinnPhongCore_h
 #define vtkBlinnPhongCore_h
@@ -133,14 +136,22 @@ inline bool LightGeometry(const BlinnPhongLight& light, const glm::dvec3& p, dou
  * Radiance leaving point p with unit normal n towards the eye at `eye` (all in one frame), not
  * clamped. `ia` is the scene ambient. Returns finite values for every finite input.
  */
+/// Per-point light visibility (shadows) and ambient occlusion, from a ray tracer.
+struct Visibility
+{
+  const double* Lights = nullptr; ///< one factor in [0, 1] per light; nullptr: all visible
+  double Ambient = 1.0;           ///< unoccluded fraction of the hemisphere
+};
+
 inline glm::dvec3 BlinnPhong(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye,
   const BlinnPhongMaterial& m, const std::vector<BlinnPhongLight>& lights, const glm::dvec3& ia,
-  const BlinnPhongTerms& terms = BlinnPhongTerms(), double minDistance = kDefaultMinDistance)
+  const BlinnPhongTerms& terms = BlinnPhongTerms(), double minDistance = kDefaultMinDistance,
+  const Visibility& vis = Visibility())
 {
   glm::dvec3 out(0.0);
   if (terms.Ambient)
   {
-    out += m.Ambient * ia;
+    out += m.Ambient * ia * vis.Ambient;
   }
   if (!terms.Diffuse && !terms.Specular)
   {
@@ -149,13 +160,18 @@ inline glm::dvec3 BlinnPhong(const glm::dvec3& p, const glm::dvec3& n, const glm
   const glm::dvec3 toEye = eye - p;
   const double ve = glm::dot(toEye, toEye);
   const glm::dvec3 v = ve > 0.0 ? toEye / std::sqrt(ve) : n;
-  for (const BlinnPhongLight& light : lights)
+  for (size_t li = 0; li < lights.size(); ++li)
   {
+    const BlinnPhongLight& light = lights[li];
     glm::dvec3 l;
     double atten;
     if (!LightGeometry(light, p, minDistance, l, atten))
     {
       continue;
+    }
+    if (vis.Lights)
+    {
+      atten *= vis.Lights[li];
     }
     const double nl = glm::dot(n, l);
     if (!(nl > 0.0))

@@ -17,6 +17,7 @@ struct ReferenceRenderer::Internals
   RTCScene Scene = nullptr;
   ReferenceScene Data;
   glm::dvec3 Center{ 0.0 };
+  double Diagonal = 1.0;
   // Concatenated triangles: mesh index and triangle index within the mesh.
   std::vector<int32_t> TriMesh;
   std::vector<int32_t> TriLocal;
@@ -75,6 +76,7 @@ void ReferenceRenderer::SetScene(const ReferenceScene& scene)
     }
   }
   in.Center = lo.x <= hi.x ? 0.5 * (lo + hi) : glm::dvec3(0.0);
+  in.Diagonal = lo.x <= hi.x ? glm::length(hi - lo) : 1.0;
   in.Scene = rtcNewScene(in.Device);
   rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
   int32_t meshIndex = 0;
@@ -128,16 +130,186 @@ glm::dvec3 TowardEye(
 }
 }
 
-glm::dvec3 ReferenceRenderer::FaceColor(int32_t triangle, const glm::dvec3& eye) const
+namespace
+{
+bool FiniteVec(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// One occlusion query; false when the segment is blocked. Non-finite rays are not traced (they
+// count as unblocked, in `skipped`).
+bool Unoccluded(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, double tfar,
+  long long& rays, long long& skipped)
+{
+  RTCRay ray;
+  ray.org_x = static_cast<float>(org.x);
+  ray.org_y = static_cast<float>(org.y);
+  ray.org_z = static_cast<float>(org.z);
+  ray.dir_x = static_cast<float>(dir.x);
+  ray.dir_y = static_cast<float>(dir.y);
+  ray.dir_z = static_cast<float>(dir.z);
+  ray.tnear = 0.0f;
+  ray.tfar = tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  if (!(std::isfinite(ray.org_x) && std::isfinite(ray.org_y) && std::isfinite(ray.org_z) &&
+        std::isfinite(ray.dir_x) && std::isfinite(ray.dir_y) && std::isfinite(ray.dir_z)) ||
+    !(ray.tfar >= 0.0f))
+  {
+    ++skipped;
+    return true;
+  }
+  ++rays;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  rtcOccluded1(scene, &ctx, &ray);
+  return ray.tfar >= 0.0f; // Embree sets tfar to -inf on a hit
+}
+
+// Moves a point (re-centred frame, double) off the surface along the geometric normal ng by its
+// error bound `err` (per component), to the side of `w`, and rounds it to float away from the
+// surface: the spawned ray cannot re-hit the surface it starts on.
+glm::dvec3 OffsetOrigin(
+  const glm::dvec3& p, const glm::dvec3& err, const glm::dvec3& ng, const glm::dvec3& w)
+{
+  const double d = std::fabs(ng.x) * err.x + std::fabs(ng.y) * err.y + std::fabs(ng.z) * err.z;
+  glm::dvec3 offset = d * ng;
+  if (glm::dot(w, ng) < 0.0)
+  {
+    offset = -offset;
+  }
+  glm::dvec3 po = p + offset;
+  glm::dvec3 out;
+  for (int k = 0; k < 3; ++k)
+  {
+    float f = static_cast<float>(po[k]);
+    if (offset[k] > 0.0)
+    {
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    }
+    else if (offset[k] < 0.0)
+    {
+      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    }
+    out[k] = f;
+  }
+  return out;
+}
+
+// Van der Corput radical inverse in base 2.
+double RadicalInverse2(uint32_t i)
+{
+  i = (i << 16) | (i >> 16);
+  i = ((i & 0x00ff00ffu) << 8) | ((i & 0xff00ff00u) >> 8);
+  i = ((i & 0x0f0f0f0fu) << 4) | ((i & 0xf0f0f0f0u) >> 4);
+  i = ((i & 0x33333333u) << 2) | ((i & 0xccccccccu) >> 2);
+  i = ((i & 0x55555555u) << 1) | ((i & 0xaaaaaaaau) >> 1);
+  return static_cast<double>(i) * (1.0 / 4294967296.0);
+}
+
+double HashUnit(uint64_t x)
+{
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  x *= 0xc4ceb9fe1a85ec53ull;
+  x ^= x >> 33;
+  return static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0);
+}
+}
+
+// Visibility of each light and the unoccluded ambient fraction at one shading point.
+struct ShadingVisibility
+{
+  std::vector<double> Lights;
+  double Ambient = 1.0;
+};
+
+static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double aoDistance,
+  const glm::dvec3& pWorld, const glm::dvec3& pLocal, const glm::dvec3& err, const glm::dvec3& ng,
+  const glm::dvec3& n, uint64_t pointKey, ShadingVisibility& vis, ReferenceImage& img)
+{
+  vis.Lights.assign(scene.Lights.size(), 1.0);
+  vis.Ambient = 1.0;
+  if (scene.Shadows)
+  {
+    for (size_t li = 0; li < scene.Lights.size(); ++li)
+    {
+      glm::dvec3 l;
+      double atten;
+      if (!LightGeometry(scene.Lights[li], pWorld, scene.MinDistance, l, atten) ||
+        !(glm::dot(n, l) > 0.0))
+      {
+        continue; // this light adds nothing here: no ray needed
+      }
+      double tfar = std::numeric_limits<double>::infinity();
+      if (scene.Lights[li].Positional)
+      {
+        tfar = glm::length(scene.Lights[li].Position - pWorld) * (1.0 - 1e-7);
+      }
+      const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, l);
+      vis.Lights[li] = Unoccluded(rtc, org, l, tfar, img.ShadowRays, img.SkippedRays) ? 1.0 : 0.0;
+    }
+  }
+  if (scene.AOSamples > 0 && scene.Terms.Ambient)
+  {
+    // Orthonormal frame around the shading normal.
+    const glm::dvec3 t0 = std::fabs(n.x) > 0.5 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 tu = glm::normalize(glm::cross(t0, n));
+    const glm::dvec3 tv = glm::cross(n, tu);
+    const double r1 = HashUnit(pointKey * 2 + 1), r2 = HashUnit(pointKey * 2 + 2);
+    int open = 0;
+    for (int s = 0; s < scene.AOSamples; ++s)
+    {
+      double u = (s + 0.5) / scene.AOSamples + r1,
+             v = RadicalInverse2(static_cast<uint32_t>(s)) + r2;
+      u -= std::floor(u);
+      v -= std::floor(v);
+      // Cosine-weighted: r = sqrt(u), phi = 2 pi v.
+      const double r = std::sqrt(u), phi = 2.0 * 3.14159265358979323846 * v;
+      const glm::dvec3 w =
+        r * std::cos(phi) * tu + r * std::sin(phi) * tv + std::sqrt(std::max(0.0, 1.0 - u)) * n;
+      const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, w);
+      open += Unoccluded(rtc, org, w, aoDistance, img.AORays, img.SkippedRays) ? 1 : 0;
+    }
+    vis.Ambient = static_cast<double>(open) / scene.AOSamples;
+  }
+}
+
+// Error bound (per component, re-centred frame) of sum_k b_k q_k with float vertices q_k.
+static glm::dvec3 ErrorBound(const glm::dvec3 q[3], const double b[3])
+{
+  const double eps = std::numeric_limits<float>::epsilon();
+  glm::dvec3 sum(0.0), mag(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    sum += b[k] * q[k];
+    mag += std::fabs(b[k]) * glm::abs(q[k]);
+  }
+  return 4.0 * eps * mag + 2.0 * eps * glm::abs(sum);
+}
+
+glm::dvec3 ReferenceRenderer::Shade(
+  const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const
 {
   const Internals& in = *this->Internal;
-  const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[triangle]];
-  const glm::u32vec3 t = m.Triangles[in.TriLocal[triangle]];
-  const glm::dvec3 centroid = (m.Points[t.x] + m.Points[t.y] + m.Points[t.z]) / 3.0;
-  const glm::dvec3 fn = FaceNormal(m, t);
-  const glm::dvec3 n = TowardEye(fn, fn, centroid, eye);
-  return Clamp01(BlinnPhong(centroid, n, eye, m.Material, in.Data.Lights, in.Data.Ambient,
-    in.Data.Terms, in.Data.MinDistance));
+  const ReferenceScene& sc = in.Data;
+  const ReferenceMesh& m = sc.Meshes[sp.Mesh];
+  Visibility v;
+  ShadingVisibility sv;
+  if (sc.Shadows || (sc.AOSamples > 0 && sc.Terms.Ambient))
+  {
+    const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
+    ComputeVisibility(
+      in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, img);
+    v.Lights = sv.Lights.data();
+    v.Ambient = sv.Ambient;
+  }
+  return Clamp01(
+    BlinnPhong(sp.P, sp.N, eye, m.Material, sc.Lights, sc.Ambient, sc.Terms, sc.MinDistance, v));
 }
 
 ReferenceImage ReferenceRenderer::Render(
@@ -162,7 +334,22 @@ ReferenceImage ReferenceRenderer::Render(
   const double t = std::tan(0.5 * camera.ViewAngle * 3.14159265358979323846 / 180.0);
   const double aspect = static_cast<double>(img.Width) / img.Height;
   const glm::dvec3 origin = eye - in.Center;
+  // Face and Vertex colours are computed once per triangle / vertex and reused.
   std::vector<glm::dvec3> faceCache(in.TriMesh.size(), glm::dvec3(-1.0));
+  std::vector<std::vector<glm::dvec3>> vertexCache(in.Data.Meshes.size());
+  std::vector<uint64_t> vertexKeyOffset(in.Data.Meshes.size());
+  uint64_t vertexKeyBase = 0;
+  for (size_t k = 0; k < in.Data.Meshes.size(); ++k)
+  {
+    vertexCache[k].assign(in.Data.Meshes[k].Points.size(), glm::dvec3(-1.0));
+    vertexKeyOffset[k] = vertexKeyBase;
+    vertexKeyBase += in.Data.Meshes[k].Points.size();
+  }
+  auto local = [&](const glm::dvec3& p)
+  {
+    const glm::dvec3 q = p - in.Center;
+    return glm::dvec3(static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z));
+  };
 
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
@@ -220,41 +407,63 @@ ReferenceImage ReferenceRenderer::Render(
       const glm::u32vec3 tri = m.Triangles[rh.hit.primID];
       const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
       glm::dvec3 c;
+      const glm::dvec3 fn = FaceNormal(m, tri);
+      const glm::dvec3 q[3] = { local(m.Points[tri.x]), local(m.Points[tri.y]),
+        local(m.Points[tri.z]) };
       if (frequency == ShadingFrequency::Face)
       {
         glm::dvec3& cached = faceCache[global];
         if (cached.x < 0.0)
         {
-          cached = this->FaceColor(global, eye);
+          const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+          ShadePoint sp;
+          sp.Mesh = meshIndex;
+          sp.P = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
+          sp.Ng = fn;
+          sp.N = TowardEye(fn, fn, sp.P, eye);
+          sp.Error = ErrorBound(q, third);
+          sp.Key = static_cast<uint64_t>(global);
+          cached = this->Shade(sp, eye, img);
         }
         c = cached;
       }
+      else if (frequency == ShadingFrequency::Vertex)
+      {
+        c = glm::dvec3(0.0);
+        const unsigned ids[3] = { tri.x, tri.y, tri.z };
+        const double w[3] = { b0, b1, b2 };
+        for (int k = 0; k < 3; ++k)
+        {
+          glm::dvec3& cached = vertexCache[meshIndex][ids[k]];
+          if (cached.x < 0.0)
+          {
+            const double one[3] = { 1.0, 0.0, 0.0 };
+            const glm::dvec3 qv[3] = { q[k], q[k], q[k] };
+            ShadePoint sp;
+            sp.Mesh = meshIndex;
+            sp.P = m.Points[ids[k]];
+            const glm::dvec3 nv = SafeNormalize(m.Normals[ids[k]], fn);
+            sp.N = TowardEye(nv, nv, sp.P, eye);
+            sp.Ng = sp.N; // a vertex has no face: offset along its (eye-facing) normal
+            sp.Error = ErrorBound(qv, one);
+            sp.Key = (vertexKeyOffset[meshIndex] + ids[k]) | (uint64_t(1) << 62);
+            cached = this->Shade(sp, eye, img);
+          }
+          c += w[k] * cached;
+        }
+      }
       else
       {
-        const glm::dvec3 fn = FaceNormal(m, tri);
-        const glm::dvec3 p = b0 * m.Points[tri.x] + b1 * m.Points[tri.y] + b2 * m.Points[tri.z];
-        if (frequency == ShadingFrequency::Vertex)
-        {
-          c = glm::dvec3(0.0);
-          const unsigned ids[3] = { tri.x, tri.y, tri.z };
-          const double w[3] = { b0, b1, b2 };
-          for (int k = 0; k < 3; ++k)
-          {
-            const glm::dvec3& pv = m.Points[ids[k]];
-            const glm::dvec3 nv = SafeNormalize(m.Normals[ids[k]], fn);
-            const glm::dvec3 col = Clamp01(BlinnPhong(pv, TowardEye(nv, nv, pv, eye), eye,
-              m.Material, in.Data.Lights, in.Data.Ambient, in.Data.Terms, in.Data.MinDistance));
-            c += w[k] * col;
-          }
-        }
-        else
-        {
-          const glm::dvec3 ni =
-            b0 * m.Normals[tri.x] + b1 * m.Normals[tri.y] + b2 * m.Normals[tri.z];
-          const glm::dvec3 nn = TowardEye(SafeNormalize(ni, fn), fn, p, eye);
-          c = Clamp01(BlinnPhong(p, nn, eye, m.Material, in.Data.Lights, in.Data.Ambient,
-            in.Data.Terms, in.Data.MinDistance));
-        }
+        const double b[3] = { b0, b1, b2 };
+        ShadePoint sp;
+        sp.Mesh = meshIndex;
+        sp.P = b0 * m.Points[tri.x] + b1 * m.Points[tri.y] + b2 * m.Points[tri.z];
+        const glm::dvec3 ni = b0 * m.Normals[tri.x] + b1 * m.Normals[tri.y] + b2 * m.Normals[tri.z];
+        sp.N = TowardEye(SafeNormalize(ni, fn), fn, sp.P, eye);
+        sp.Ng = fn;
+        sp.Error = ErrorBound(q, b);
+        sp.Key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
+        c = this->Shade(sp, eye, img);
       }
       for (int k = 0; k < 3; ++k)
       {

@@ -17,6 +17,13 @@
  * normal that faces away from the eye (a vertex stage cannot know the triangle). A zero-length
  * interpolated normal falls back to the face normal.
  *
+ * Shadows and ambient occlusion (when the scene asks for them) are evaluated at the shading
+ * frequency: per triangle centroid (Face), per vertex then interpolated (Vertex), per pixel
+ * (Fragment). Occlusion rays start from the shading point offset along the geometric normal by a
+ * bound on the point's floating-point error (as pbrt does), not a fixed epsilon; AO directions
+ * come from a deterministic low-discrepancy (Hammersley) set, rotated per point by a hash of its
+ * id, so images are reproducible.
+ *
  * Geometry is re-centred on its bounding-box centre in double before it goes to Embree as float,
  * with the 16 bytes of readable padding Embree needs after shared vertex buffers; hit points are
  * rebuilt in double from the barycentrics. Rays with a non-finite origin or direction are never
@@ -71,7 +78,9 @@ struct ReferenceImage
   std::vector<int32_t> Triangle; ///< the hit triangle (in the concatenated list), -1 for none
   std::vector<int32_t> Mesh;     ///< the hit mesh, -1 for none
   long long SkippedRays = 0;     ///< rays not traced because they were not finite
-  long long Rays = 0;
+  long long Rays = 0;            ///< primary rays traced
+  long long ShadowRays = 0;      ///< occlusion rays towards lights
+  long long AORays = 0;          ///< occlusion rays of ambient occlusion
 
   const float* Pixel(int i, int j) const
   {
@@ -91,6 +100,12 @@ struct ReferenceScene
   glm::dvec3 Background{ 0.0 };
   BlinnPhongTerms Terms;
   double MinDistance = kDefaultMinDistance;
+  /// Shadows: each light's diffuse and specular terms times its visibility (occlusion rays).
+  bool Shadows = false;
+  /// Ambient occlusion: cosine-weighted hemisphere rays per shading point (0 = off).
+  int AOSamples = 0;
+  /// Length of the AO rays; <= 0 means a tenth of the scene's bounding-box diagonal.
+  double AODistance = 0.0;
 };
 
 class VTKSHADING_EXPORT ReferenceRenderer
@@ -108,10 +123,21 @@ public:
   ReferenceImage Render(
     const ReferenceCamera& camera, int width, int height, ShadingFrequency frequency) const;
 
-  /// The colour a Face-frequency triangle gets (index into the concatenated triangle list).
-  glm::dvec3 FaceColor(int32_t triangle, const glm::dvec3& eye) const;
-
   int GetNumberOfBVHBuilds() const { return this->BVHBuilds; }
+
+  /// A point to shade: world position, shading and geometric normals, float error bound.
+  struct ShadePoint
+  {
+    int32_t Mesh = 0;
+    glm::dvec3 P{ 0.0 };
+    glm::dvec3 N{ 0.0, 0.0, 1.0 };
+    glm::dvec3 Ng{ 0.0, 0.0, 1.0 };
+    glm::dvec3 Error{ 0.0 };
+    uint64_t Key = 0; ///< seeds the AO rotation (reproducible per point)
+  };
+
+  /// The displayed colour of one shading point, with shadows and AO when the scene asks.
+  glm::dvec3 Shade(const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const;
 
 private:
   struct Internals;

@@ -13,7 +13,8 @@ set(_vtkshading_unit_tests
   TestVertexNormalsHardCases
   TestBlinnPhongCore
   TestShadingReference
-  TestShadingReferenceRenderer)
+  TestShadingReferenceRenderer
+  TestShadingReferenceShadows)
 foreach (_test IN LISTS _vtkshading_unit_tests)
   add_executable(${_test} Cxx/${_test}.cxx)
   target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon
