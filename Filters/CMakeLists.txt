@@ -1,7 +1,8 @@
 # The vtkShading::Shading module's library (described by the top-level vtk.module).
 set(_vtkshading_classes
   vtkVertexNormals
-  ../Rendering/vtkShadingReferenceRenderer)
+  ../Rendering/vtkShadingReferenceRenderer
+  ../Rendering/vtkBlinnPhongPass)
 # The VTK-free cores are installed but not wrapped (VTK's wrapping tools cannot parse GLM).
 set(_vtkshading_nowrap_headers
   vtkShadingNormalsCore.h

@@ -29,3 +29,8 @@ endforeach ()
 if (VTKSHADING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()
+# Rendering tests need an X display (run ctest under xvfb-run -a).
+option(VTKSHADING_BUILD_RENDERING_TESTS "Build the rendering tests" ON)
+if (VTKSHADING_BUILD_RENDERING_TESTS)
+  add_subdirectory(Rendering)
+endif ()

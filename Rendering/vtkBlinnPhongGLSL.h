@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkBlinnPhongGLSL.h
+ * @brief  GLSL of vtkBlinnPhongPass: the twin of vtkShadingCore::BlinnPhong (vtkBlinnPhongCore.h).
+ *
+ * Everything is in view coordinates (VC, eye at the origin). The functions follow the core line
+ * by line with the same defined values for the hard cases:
+ * - where n.l <= 0 a light adds neither diffuse nor specular;
+ * - l = -v: the specular term is 0 (|l + v|^2 <= 1e-12, the float analogue of the core's 1e-24);
+ * - p = 0: the power term is 1 wherever n.l > 0; n.h <= 0 with p > 0 gives 0 (pow is never called
+ *   with x <= 0); large p underflows to 0;
+ * - r^2 clamped below at MinimumDistance^2; a light exactly at the point adds nothing;
+ * - the displayed value is clamped to [0, 1] and a NaN maps to 0.
+ *
+ * Internal header of vtkBlinnPhongPass (not installed as API).
+ */
+#ifndef vtkBlinnPhongGLSL_h
+#define vtkBlinnPhongGLSL_h
+
+namespace vtkBlinnPhongGLSL
+{
+
+/// Light uniforms and the model's functions (inserted into the stage that evaluates the model).
+/// BP_MAX_LIGHTS is defined by the pass in front of this text.
+static const char* const ModelDeclarations = R"GLSL(
+// ---- vtkBlinnPhongPass: Blinn-Phong model (twin of vtkBlinnPhongCore.h) ----
+uniform int bpNumberOfLights;
+uniform int bpLightPositional[BP_MAX_LIGHTS];
+uniform vec3 bpLightPosition[BP_MAX_LIGHTS];      // VC
+uniform vec3 bpLightToLight[BP_MAX_LIGHTS];       // VC unit vector towards a directional light
+uniform vec3 bpLightDiffuseI[BP_MAX_LIGHTS];      // intensity x diffuse colour
+uniform vec3 bpLightSpecularI[BP_MAX_LIGHTS];     // intensity x specular colour
+uniform vec3 bpLightAttenuation[BP_MAX_LIGHTS];   // VTK's (constant, linear, quadratic)
+uniform int bpLightSpot[BP_MAX_LIGHTS];
+uniform float bpLightCosCone[BP_MAX_LIGHTS];
+uniform float bpLightSpotExponent[BP_MAX_LIGHTS];
+uniform vec3 bpLightSpotDirection[BP_MAX_LIGHTS]; // VC unit vector the spot points along
+uniform int bpFalloff;                            // 0 inverse square, 1 VTK attenuation
+uniform float bpMinDistance2;
+uniform float bpSpecularPowerOverride;            // < 0: use the property's power
+
+// max(0, x)^p with the defined values (p >= 0).
+float bpSpecularPower(float x, float p)
+{
+  if (p == 0.0)
+  {
+    return 1.0;
+  }
+  if (!(x > 0.0))
+  {
+    return 0.0;
+  }
+  return pow(min(x, 1.0), p);
+}
+
+// Unit direction towards the eye; `n` when it has none (a point at the eye).
+vec3 bpViewDirection(vec3 p, vec3 n)
+{
+  if (cameraParallel == 1)
+  {
+    return vec3(0.0, 0.0, 1.0);
+  }
+  float e2 = dot(p, p);
+  return e2 > 0.0 ? -p * inversesqrt(e2) : n;
+}
+
+// The light sums at point p (unit normal n, unit view direction v): D = sum I_d atten max(0,n.l)
+// and S = sum I_s atten max(0,n.h)^power, so that L = ka Ia + kd D + ks S.
+void bpLightSums(vec3 p, vec3 n, vec3 v, float power, out vec3 D, out vec3 S)
+{
+  D = vec3(0.0);
+  S = vec3(0.0);
+  for (int i = 0; i < BP_MAX_LIGHTS; ++i)
+  {
+    if (i >= bpNumberOfLights)
+    {
+      break;
+    }
+    vec3 l;
+    float atten = 1.0;
+    if (bpLightPositional[i] == 0)
+    {
+      l = bpLightToLight[i];
+    }
+    else
+    {
+      vec3 d = bpLightPosition[i] - p;
+      float r2 = dot(d, d);
+      if (!(r2 > 0.0))
+      {
+        continue; // a light exactly at the point has no direction
+      }
+      float r = sqrt(r2);
+      l = d / r;
+      if (bpFalloff == 0)
+      {
+        atten = 1.0 / max(r2, bpMinDistance2);
+      }
+      else
+      {
+        float den = bpLightAttenuation[i].x + bpLightAttenuation[i].y * r +
+          bpLightAttenuation[i].z * r2;
+        atten = den > 0.0 ? 1.0 / den : 0.0;
+      }
+      if (bpLightSpot[i] != 0)
+      {
+        float c = dot(-l, bpLightSpotDirection[i]);
+        if (c < bpLightCosCone[i])
+        {
+          continue;
+        }
+        atten *= bpSpecularPower(c, bpLightSpotExponent[i]);
+      }
+      atten = min(atten, 1.0e30); // keeps 0 * atten finite
+    }
+    float nl = dot(n, l);
+    if (!(nl > 0.0))
+    {
+      continue; // behind the surface: no diffuse, no highlight
+    }
+    D += bpLightDiffuseI[i] * (atten * nl);
+    vec3 hv = l + v;
+    float hh = dot(hv, hv);
+    if (hh > 1.0e-12)
+    {
+      float nh = dot(n, hv) * inversesqrt(hh);
+      S += bpLightSpecularI[i] * (atten * bpSpecularPower(nh, power));
+    }
+  }
+  D = min(D, vec3(1.0e30));
+  S = min(S, vec3(1.0e30));
+}
+)GLSL";
+
+/// Fragment shader declarations that every variant needs.
+static const char* const FragmentDeclarations = R"GLSL(
+uniform vec3 bpAmbientLight; // vtkRenderer::GetAmbient()
+// The displayed value: each channel clamped to [0, 1], NaN to 0.
+vec3 bpClamp01(vec3 c)
+{
+  return vec3(c.r > 0.0 ? min(c.r, 1.0) : 0.0, c.g > 0.0 ? min(c.g, 1.0) : 0.0,
+    c.b > 0.0 ? min(c.b, 1.0) : 0.0);
+}
+// A unit normal, or `fallback` when n has (almost) no length.
+vec3 bpSafeNormalize(vec3 n, vec3 fallback)
+{
+  float l2 = dot(n, n);
+  return (l2 > 1.0e-20 && l2 < 1.0e30) ? n * inversesqrt(l2) : fallback;
+}
+)GLSL";
+
+/// Fragment: face normal from the derivatives of the VC position, facing the eye (uniform flow).
+static const char* const FragmentFaceNormal = R"GLSL(
+  vec3 bpFaceNormalVC = cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz));
+  {
+    float bpFL2 = dot(bpFaceNormalVC, bpFaceNormalVC);
+    bpFaceNormalVC = bpFL2 > 0.0 ? bpFaceNormalVC * inversesqrt(bpFL2) : vec3(0.0, 0.0, 1.0);
+    if (cameraParallel == 1 ? bpFaceNormalVC.z < 0.0 : dot(bpFaceNormalVC, vertexVC.xyz) > 0.0)
+    {
+      bpFaceNormalVC = -bpFaceNormalVC;
+    }
+  }
+)GLSL";
+
+/// Fragment frequency: the model per fragment (replaces //VTK::Light::Impl).
+static const char* const FragmentPhong = R"GLSL(
+  {
+    // vtkBlinnPhongPass: Blinn-Phong per fragment
+    vec3 bpP = vertexVC.xyz;
+    vec3 bpV = bpViewDirection(bpP, normalVCVSOutput);
+    float bpPower = bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride : specularPower;
+    vec3 bpD;
+    vec3 bpS;
+    bpLightSums(bpP, normalVCVSOutput, bpV, bpPower, bpD, bpS);
+    gl_FragData[0] = vec4(bpClamp01(ambientColor * bpAmbientLight + diffuseColor * bpD +
+      specularColor * bpS), opacity);
+  }
+)GLSL";
+
+} // namespace vtkBlinnPhongGLSL
+
+#endif

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkBlinnPhongPass
+ * @brief   Replaces the lighting of lit polygonal surfaces by the Blinn-Phong model of
+ *          vtkBlinnPhongCore.h, evaluated per face, per vertex or per fragment.
+ *
+ * vtkBlinnPhongPass is a vtkOpenGLRenderPass that renders its delegate pass with itself
+ * registered on every prop (vtkOpenGLRenderPass::RenderPasses()), so that every
+ * vtkOpenGLPolyDataMapper / vtkCompositePolyDataMapper2 calls its shader hooks:
+ *
+ * @code
+ * vtkNew<vtkBlinnPhongPass> pass;
+ * pass->SetDelegatePass(vtkNew<vtkRenderStepsPass>());
+ * renderer->SetPass(pass);
+ * @endcode
+ *
+ * Per colour channel it evaluates (the GLSL is the twin of vtkShadingCore::BlinnPhong)
+ *
+ *   L = ka Ia + sum_lights [ kd (I atten) max(0, n.l) + ks (I atten) max(0, n.h)^p ]
+ *
+ * with ka, kd, ks = Ambient x AmbientColor, Diffuse x DiffuseColor, Specular x SpecularColor of
+ * the vtkProperty (or of the scalar colours), p its SpecularPower (or the actor's
+ * SPECULAR_POWER() key, which is not limited to vtkProperty's [0, 128]), Ia the renderer's
+ * ambient (vtkRenderer::GetAmbient, which stock VTK ignores) and I a light's Intensity times its
+ * DiffuseColor (diffuse term) or SpecularColor (specular term). Positional lights fall off as
+ * 1/max(r^2, MinimumDistance^2) (default, SetFalloffToInverseSquare) or with VTK's attenuation
+ * 1/(c0 + c1 r + c2 r^2) (SetFalloffToVTKAttenuation); directional lights and the headlight do not
+ * fall off; spot lights (positional, cone angle < 90) as VTK. The displayed colour is clamped to
+ * [0, 1]; no NaN or Inf reaches a pixel.
+ *
+ * Frequencies:
+ * - Face (flat): a geometry shader computes each triangle's centroid and face normal
+ *   normalize(cross(p1 - p0, p2 - p0)) in view coordinates, flipped to face the eye, evaluates
+ *   the model once and passes the result flat to all three vertices: every triangle is one
+ *   colour. Per-vertex scalar colours are averaged over the triangle.
+ * - Vertex (Gouraud): the model is evaluated in the vertex shader with the vertex normal, for the
+ *   front side (n) and the back side (-n); the results are interpolated. With per-vertex scalar
+ *   colours, the diffuse term is premultiplied by the vertex colour in the vertex shader (true
+ *   Gouraud). A mesh without point normals is shaded per vertex with the face normal (in the
+ *   geometry shader).
+ * - Fragment (Phong, default): the mapper's interpolated normal and position, model per
+ *   fragment; a zero-length interpolated normal falls back to the face normal from dFdx/dFdy.
+ *
+ * Props the mapper does not light (Lighting off, points and lines without normals, 2D actors,
+ * text), PBR materials, selection renders and vtkLightingMapPass renders are left unchanged.
+ * Lit points and lines (with normals) are shaded per fragment whatever the frequency.
+ *
+ * Shader caching: the frequency is part of the generated source, and GetShaderStageMTime()
+ * changes when the frequency does, so mappers rebuild their source and VTK's shader cache
+ * (keyed on the source's MD5) returns the program compiled before for that variant. The pass
+ * memoizes its own rewrites (keyed on the incoming sources and the variant);
+ * GetNumberOfShaderBuilds() counts the rewrites it actually performed, so switching back to a
+ * frequency used before does not increase it.
+ *
+ * The shading model lives in the VTK-free header vtkBlinnPhongCore.h; the GLSL in
+ * vtkBlinnPhongGLSL.h.
+ */
+#ifndef vtkBlinnPhongPass_h
+#define vtkBlinnPhongPass_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "vtkShadingModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkActor;
+class vtkInformationDoubleKey;
+class vtkRenderer;
+
+class VTKSHADING_EXPORT vtkBlinnPhongPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkBlinnPhongPass* New();
+  vtkTypeMacro(vtkBlinnPhongPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FrequencyType
+  {
+    FACE = 0,
+    VERTEX = 1,
+    FRAGMENT = 2
+  };
+
+  enum FalloffType
+  {
+    INVERSE_SQUARE = 0, ///< 1 / max(r^2, MinimumDistance^2)
+    VTK_ATTENUATION = 1 ///< 1 / (c0 + c1 r + c2 r^2), vtkLight::GetAttenuationValues()
+  };
+
+  /// Maximum number of lights (switched on) that are evaluated; further lights are ignored.
+  static constexpr int MaximumNumberOfLights = 16;
+
+  ///@{
+  /**
+   * Shading frequency. Default FRAGMENT. Values out of range are rejected with an error.
+   */
+  void SetFrequency(int frequency);
+  vtkGetMacro(Frequency, int);
+  void SetFrequencyToFace() { this->SetFrequency(FACE); }
+  void SetFrequencyToVertex() { this->SetFrequency(VERTEX); }
+  void SetFrequencyToFragment() { this->SetFrequency(FRAGMENT); }
+  const char* GetFrequencyAsString();
+  static const char* GetFrequencyAsString(int frequency);
+  ///@}
+
+  ///@{
+  /**
+   * Falloff of positional lights. Default INVERSE_SQUARE. Values out of range are rejected.
+   */
+  void SetFalloff(int falloff);
+  vtkGetMacro(Falloff, int);
+  void SetFalloffToInverseSquare() { this->SetFalloff(INVERSE_SQUARE); }
+  void SetFalloffToVTKAttenuation() { this->SetFalloff(VTK_ATTENUATION); }
+  const char* GetFalloffAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Distance below which r^2 is clamped in the inverse-square falloff (scene units). Must be
+   * positive and finite; default 1e-6.
+   */
+  void SetMinimumDistance(double d);
+  vtkGetMacro(MinimumDistance, double);
+  ///@}
+
+  /**
+   * Number of times this pass rewrote a shader program's source (a memoized rewrite, e.g. when a
+   * frequency used before is selected again, does not count).
+   */
+  vtkGetMacro(NumberOfShaderBuilds, vtkIdType);
+
+  /**
+   * Actor key (in vtkActor::GetPropertyKeys()): a specular power p >= 0 that replaces the
+   * vtkProperty's SpecularPower (which VTK clamps to [0, 128]). Use SetActorSpecularPower().
+   */
+  static vtkInformationDoubleKey* SPECULAR_POWER();
+
+  ///@{
+  /**
+   * Set (validated: p must be >= 0 and finite, else an error and no change) or remove the
+   * SPECULAR_POWER() key of an actor.
+   */
+  static bool SetActorSpecularPower(vtkActor* actor, double p);
+  static void RemoveActorSpecularPower(vtkActor* actor);
+  ///@}
+
+  ///@{
+  /**
+   * The pass that renders the scene (typically a vtkRenderStepsPass). Required.
+   */
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  ///@}
+
+  /**
+   * Render the delegate with this pass registered on the props.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /**
+   * vtkOpenGLRenderPass API (called by the mappers).
+   */
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
+  ///@}
+
+protected:
+  vtkBlinnPhongPass();
+  ~vtkBlinnPhongPass() override;
+
+  vtkRenderPass* DelegatePass = nullptr;
+  int Frequency = FRAGMENT;
+  int Falloff = INVERSE_SQUARE;
+  double MinimumDistance = 1e-6;
+  vtkIdType NumberOfShaderBuilds = 0;
+  vtkTimeStamp ShaderStageTime;
+
+private:
+  vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;
+  void operator=(const vtkBlinnPhongPass&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,32 @@
+# GPU tests of vtkBlinnPhongPass: offscreen render windows (run them under `xvfb-run -a`).
+# (not InteractionStyle: in this VTK build it drags in VTK::mpi, whose MPI::MPI_C is not found)
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType FiltersSources
+  FiltersCore)
+
+find_package(X11 REQUIRED)
+
+add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx vtkBlinnPhongTestDisplay.cxx)
+target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
+  GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::FiltersSources VTK::FiltersCore X11::X11)
+target_include_directories(TestBlinnPhongPass PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_autoinit(TARGETS TestBlinnPhongPass
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+
+# One CTest entry per group of GoogleTest cases.
+set(_vtkshading_rendering_tests
+  "BlinnPhongPassFace:FaceMode.*"
+  "BlinnPhongPassFrequencies:Frequencies.*"
+  "BlinnPhongPassModel:Model.*"
+  "BlinnPhongPassHardCases:HardCases.*"
+  "BlinnPhongPassShaderCache:ShaderCache.*"
+  "BlinnPhongPassUnlit:Unlit.*"
+  "BlinnPhongPassSettings:Settings.*"
+  "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*")
+foreach (_entry IN LISTS _vtkshading_rendering_tests)
+  string(REPLACE ":" ";" _parts "${_entry}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _filter)
+  add_test(NAME ${_name} COMMAND TestBlinnPhongPass --gtest_filter=${_filter})
+  set_tests_properties(${_name} PROPERTIES LABELS "rendering" TIMEOUT 300)
+endforeach ()
