@@ -308,8 +308,8 @@ glm::dvec3 ReferenceRenderer::Shade(
     v.Lights = sv.Lights.data();
     v.Ambient = sv.Ambient;
   }
-  return Clamp01(
-    BlinnPhong(sp.P, sp.N, eye, m.Material, sc.Lights, sc.Ambient, sc.Terms, sc.MinDistance, v));
+  return BlinnPhong(
+    sp.P, sp.N, eye, m.Material, sc.Lights, sc.Ambient, sc.Terms, sc.MinDistance, v);
 }
 
 ReferenceImage ReferenceRenderer::Render(
@@ -341,7 +341,7 @@ ReferenceImage ReferenceRenderer::Render(
   uint64_t vertexKeyBase = 0;
   for (size_t k = 0; k < in.Data.Meshes.size(); ++k)
   {
-    vertexCache[k].assign(in.Data.Meshes[k].Points.size(), glm::dvec3(-1.0));
+    vertexCache[k].assign(2 * in.Data.Meshes[k].Points.size(), glm::dvec3(-1.0));
     vertexKeyOffset[k] = vertexKeyBase;
     vertexKeyBase += in.Data.Meshes[k].Points.size();
   }
@@ -423,18 +423,22 @@ ReferenceImage ReferenceRenderer::Render(
           sp.N = TowardEye(fn, fn, sp.P, eye);
           sp.Error = ErrorBound(q, third);
           sp.Key = static_cast<uint64_t>(global);
-          cached = this->Shade(sp, eye, img);
+          cached = Clamp01(this->Shade(sp, eye, img));
         }
         c = cached;
       }
       else if (frequency == ShadingFrequency::Vertex)
       {
+        // As the GPU: each vertex is shaded with n for front-facing triangles and with -n for
+        // back-facing ones (the fragment stage picks with gl_FrontFacing).
+        const glm::dvec3 centroid = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
+        const bool back = glm::dot(fn, eye - centroid) < 0.0;
         c = glm::dvec3(0.0);
         const unsigned ids[3] = { tri.x, tri.y, tri.z };
         const double w[3] = { b0, b1, b2 };
         for (int k = 0; k < 3; ++k)
         {
-          glm::dvec3& cached = vertexCache[meshIndex][ids[k]];
+          glm::dvec3& cached = vertexCache[meshIndex][2 * ids[k] + (back ? 1 : 0)];
           if (cached.x < 0.0)
           {
             const double one[3] = { 1.0, 0.0, 0.0 };
@@ -443,14 +447,17 @@ ReferenceImage ReferenceRenderer::Render(
             sp.Mesh = meshIndex;
             sp.P = m.Points[ids[k]];
             const glm::dvec3 nv = SafeNormalize(m.Normals[ids[k]], fn);
-            sp.N = TowardEye(nv, nv, sp.P, eye);
-            sp.Ng = sp.N; // a vertex has no face: offset along its (eye-facing) normal
+            sp.N = back ? -nv : nv;
+            sp.Ng = sp.N; // a vertex has no face: offset along its normal
             sp.Error = ErrorBound(qv, one);
-            sp.Key = (vertexKeyOffset[meshIndex] + ids[k]) | (uint64_t(1) << 62);
+            sp.Key =
+              (2 * (vertexKeyOffset[meshIndex] + ids[k]) + (back ? 1 : 0)) | (uint64_t(1) << 62);
             cached = this->Shade(sp, eye, img);
           }
           c += w[k] * cached;
         }
+        // Unclamped vertex radiance is interpolated and the result clamped, as on the GPU.
+        c = Clamp01(c);
       }
       else
       {
@@ -463,7 +470,7 @@ ReferenceImage ReferenceRenderer::Render(
         sp.Ng = fn;
         sp.Error = ErrorBound(q, b);
         sp.Key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
-        c = this->Shade(sp, eye, img);
+        c = Clamp01(this->Shade(sp, eye, img));
       }
       for (int k = 0; k < 3; ++k)
       {

@@ -8,13 +8,14 @@
  * comes from vtkBlinnPhongCore.h:
  *
  * - Face: the model once per triangle, at its centroid, with its face normal;
- * - Vertex: the model at the triangle's three vertices with their normals, the colours
- *   interpolated with the hit's barycentrics (perspective-correct, as a GPU does);
+ * - Vertex: the model at the triangle's three vertices with their normals, the (unclamped)
+ *   radiances interpolated with the hit's barycentrics (perspective-correct, as a GPU does) and
+ *   the result clamped;
  * - Fragment: normals and positions interpolated, the model at the hit point.
  *
- * Two-sided lighting as VTK's: a normal that faces away from the eye is flipped. Face and
- * Fragment flip when the triangle faces away (the GPU's gl_FrontFacing); Vertex flips each vertex
- * normal that faces away from the eye (a vertex stage cannot know the triangle). A zero-length
+ * Two-sided lighting as VTK's: the normals of a triangle that faces away from the eye are
+ * flipped (the GPU's gl_FrontFacing), at every frequency; in Vertex mode each vertex is shaded
+ * once with n and once with -n and a triangle uses the set of its facing. A zero-length
  * interpolated normal falls back to the face normal.
  *
  * Shadows and ambient occlusion (when the scene asks for them) are evaluated at the shading
@@ -136,7 +137,7 @@ public:
     uint64_t Key = 0; ///< seeds the AO rotation (reproducible per point)
   };
 
-  /// The displayed colour of one shading point, with shadows and AO when the scene asks.
+  /// The radiance (not clamped) of one shading point, with shadows and AO when the scene asks.
   glm::dvec3 Shade(const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const;
 
 private:

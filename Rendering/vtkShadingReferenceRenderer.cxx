@@ -3,11 +3,14 @@
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
+#include "vtkBlinnPhongPass.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -136,6 +139,12 @@ bool AddActor(vtkActor* actor, std::vector<vtkShadingCore::ReferenceMesh>& meshe
   mesh.Material.Diffuse = prop->GetDiffuse() * dc;
   mesh.Material.Specular = prop->GetSpecular() * sc;
   mesh.Material.Power = prop->GetSpecularPower();
+  // vtkProperty clamps SpecularPower to [0, 128]; the pass's actor key lifts that limit.
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (keys && keys->Has(vtkBlinnPhongPass::SPECULAR_POWER()))
+  {
+    mesh.Material.Power = keys->Get(vtkBlinnPhongPass::SPECULAR_POWER());
+  }
   meshes.push_back(std::move(mesh));
   return true;
 }

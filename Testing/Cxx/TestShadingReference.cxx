@@ -168,7 +168,7 @@ TEST(ShadingReference, VertexAndFragmentDifferOnACoarseSphere)
   ReferenceScene scene;
   scene.Meshes = { UVSphere(12, 8) };
   scene.Meshes[0].Material = Shiny(80.0);
-  scene.Lights = { Point({ 1, 1.5, 4 }, 20.0) };
+  scene.Lights = { Point({ 1, 1.5, 4 }, 6.0) }; // bright, but below saturation
   ReferenceRenderer r;
   r.SetScene(scene);
   const ReferenceCamera cam = LookAt({ 0, 0, 5 }, dvec3(0.0));
@@ -185,6 +185,7 @@ TEST(ShadingReference, VertexAndFragmentDifferOnACoarseSphere)
     peakV = std::max(peakV, vert.RGB[p]);
     peakF = std::max(peakF, frag.RGB[p]);
   }
+  EXPECT_LT(peakF, 1.0f);
   EXPECT_GT(peakF, peakV);
 }
 

@@ -179,7 +179,7 @@ TEST(ShadingReferenceRenderer, FrequenciesDifferAndTranslationDoesNot)
     return d / (80.0 * 80.0 * 3.0);
   };
   EXPECT_GT(diff(face, vert), 1.0);
-  EXPECT_GT(diff(vert, frag), 0.5);
+  EXPECT_GT(diff(vert, frag), 0.3);
   // Move actor, light and camera by 1e5: the same image.
   s.Actor->SetPosition(1e5, -1e5, 1e5);
   light->SetPosition(1e5 + 1.0, -1e5 + 1.5, 1e5 + 3.0);

@@ -1,14 +1,15 @@
 # GPU tests of vtkBlinnPhongPass: offscreen render windows (run them under `xvfb-run -a`).
 # (not InteractionStyle: in this VTK build it drags in VTK::mpi, whose MPI::MPI_C is not found)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType FiltersSources
-  FiltersCore)
+  FiltersCore IOPLY)
 
 find_package(X11 REQUIRED)
 
-add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx vtkBlinnPhongTestDisplay.cxx)
+add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
+  vtkBlinnPhongTestDisplay.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::FiltersSources VTK::FiltersCore X11::X11)
+  VTK::FiltersSources VTK::FiltersCore VTK::IOPLY X11::X11)
 target_include_directories(TestBlinnPhongPass PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS TestBlinnPhongPass
   MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
@@ -22,7 +23,8 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassShaderCache:ShaderCache.*"
   "BlinnPhongPassUnlit:Unlit.*"
   "BlinnPhongPassSettings:Settings.*"
-  "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*")
+  "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*"
+  "BlinnPhongPassMatchesReference:MatchesReference.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
   list(GET _parts 0 _name)
