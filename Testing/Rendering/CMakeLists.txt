@@ -1,16 +1,20 @@
 # GPU tests of vtkBlinnPhongPass: offscreen render windows (run them under `xvfb-run -a`).
 # (not InteractionStyle: in this VTK build it drags in VTK::mpi, whose MPI::MPI_C is not found)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType FiltersSources
-  FiltersCore IOPLY)
+  FiltersCore IOPLY IOImage TestingRendering)
 
 find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
-  vtkBlinnPhongTestDisplay.cxx)
+  TestShadingFigures.cxx vtkBlinnPhongTestDisplay.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::FiltersSources VTK::FiltersCore VTK::IOPLY X11::X11)
+  VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11)
 target_include_directories(TestBlinnPhongPass PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+target_compile_definitions(TestBlinnPhongPass PRIVATE
+  VTKSHADING_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+  VTKSHADING_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 vtk_module_autoinit(TARGETS TestBlinnPhongPass
   MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 
@@ -24,7 +28,8 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassUnlit:Unlit.*"
   "BlinnPhongPassSettings:Settings.*"
   "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*"
-  "BlinnPhongPassMatchesReference:MatchesReference.*")
+  "BlinnPhongPassMatchesReference:MatchesReference.*"
+  "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
   list(GET _parts 0 _name)
