@@ -9,7 +9,9 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Executables in bin/ and the Python module in lib/python3/dist-packages/vtkshading/ find the
+# installed library through these.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -67,6 +69,39 @@ install(FILES
   "${CMAKE_BINARY_DIR}/vtkShadingConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading")
 install(FILES Testing/Data/bunny.ply DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
+
+# Python wrapping with VTK's own tools, next to Debian's python3-vtk9 (`vtkmodules`).
+option(VTKSHADING_WRAP_PYTHON "Wrap the module for Python" ON)
+if (VTKSHADING_WRAP_PYTHON)
+  # Debian's VTK Python is built for /usr/bin/python3; prefer it over other interpreters on PATH.
+  if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif ()
+  find_package(Python3 3.6 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(VTK 9.1 REQUIRED COMPONENTS Python)
+  include("${VTK_DIR}/vtkModuleWrapPython.cmake")
+  vtk_module_python_default_destination(_vtkshading_python_destination)
+  vtk_module_wrap_python(
+    MODULES ${_vtkshading_modules}
+    TARGET vtkShading::vtkshadingpython
+    WRAPPED_MODULES _vtkshading_wrapped_modules
+    PYTHON_PACKAGE "vtkshading"
+    MODULE_DESTINATION "${_vtkshading_python_destination}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    INSTALL_EXPORT vtkShadingPython
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+  # The package's __init__.py imports the wrapped module (and VTK's dependencies first).
+  file(WRITE "${CMAKE_BINARY_DIR}/${_vtkshading_python_destination}/vtkshading/__init__.py"
+    "\"\"\"vtkShading: physically honest local shading for VTK.\"\"\"\n"
+    "import vtkmodules.vtkCommonCore  # noqa: F401 (VTK's types first)\n"
+    "import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL2 overrides)\n"
+    "from .vtkShading import *  # noqa: F401,F403\n")
+  install(FILES "${CMAKE_BINARY_DIR}/${_vtkshading_python_destination}/vtkshading/__init__.py"
+    DESTINATION "${_vtkshading_python_destination}/vtkshading")
+  set(VTKSHADING_PYTHONPATH "${CMAKE_BINARY_DIR}/${_vtkshading_python_destination}")
+endif ()
 
 set(VTKSHADING_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
 

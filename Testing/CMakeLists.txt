@@ -26,6 +26,14 @@ foreach (_test IN LISTS _vtkshading_unit_tests)
   set_tests_properties(${_test} PROPERTIES LABELS "unit")
 endforeach ()
 
+if (VTKSHADING_WRAP_PYTHON)
+  # Plain /usr/bin/python3 with the build tree's package on PYTHONPATH (see the README).
+  add_test(NAME TestPythonWrapping
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonWrapping.py")
+  set_tests_properties(TestPythonWrapping PROPERTIES LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${VTKSHADING_PYTHONPATH}")
+endif ()
+
 if (VTKSHADING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()
