@@ -23,7 +23,9 @@
  * (Fragment). Occlusion rays start from the shading point offset along the geometric normal by a
  * bound on the point's floating-point error (as pbrt does), not a fixed epsilon; AO directions
  * come from a deterministic low-discrepancy (Hammersley) set, rotated per point by a hash of its
- * id, so images are reproducible.
+ * id, so images are reproducible. On coarse tessellations of smooth surfaces, the facets next to
+ * the shadow terminator (where the interpolated normal still faces the light but the facet does
+ * not) are shadowed by their neighbours; this is the geometry's own answer and is not hidden.
  *
  * Geometry is re-centred on its bounding-box centre in double before it goes to Embree as float,
  * with the 16 bytes of readable padding Embree needs after shared vertex buffers; hit points are

@@ -155,6 +155,38 @@ vtkShadingReferenceRenderer::vtkShadingReferenceRenderer() = default;
 vtkShadingReferenceRenderer::~vtkShadingReferenceRenderer() = default;
 
 //------------------------------------------------------------------------------
+void vtkShadingReferenceRenderer::SetAmbientOcclusionSamples(int n)
+{
+  if (n < 0)
+  {
+    vtkErrorMacro(<< "SetAmbientOcclusionSamples: " << n << " is negative; keeping "
+                  << this->AmbientOcclusionSamples << ".");
+    return;
+  }
+  if (n != this->AmbientOcclusionSamples)
+  {
+    this->AmbientOcclusionSamples = n;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkShadingReferenceRenderer::SetAmbientOcclusionDistance(double d)
+{
+  if (!std::isfinite(d))
+  {
+    vtkErrorMacro(<< "SetAmbientOcclusionDistance: " << d << " is not finite; keeping "
+                  << this->AmbientOcclusionDistance << ".");
+    return;
+  }
+  if (d != this->AmbientOcclusionDistance)
+  {
+    this->AmbientOcclusionDistance = d;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkShadingReferenceRenderer::Render(
   vtkRenderer* ren, int width, int height, vtkImageData* image, vtkImageData* triangleIds)
 {
@@ -182,6 +214,9 @@ bool vtkShadingReferenceRenderer::Render(
     }
   }
   scene.Ambient = V3(ren->GetAmbient());
+  scene.Shadows = this->Shadows;
+  scene.AOSamples = this->AmbientOcclusionSamples;
+  scene.AODistance = this->AmbientOcclusionDistance;
   scene.Background = V3(ren->GetBackground());
 
   // Lights in world coordinates.
@@ -250,6 +285,9 @@ bool vtkShadingReferenceRenderer::Render(
   const vtkShadingCore::ReferenceImage img = renderer.Render(
     rc, width, height, static_cast<vtkShadingCore::ShadingFrequency>(this->Frequency));
 
+  this->NumberOfPrimaryRays = img.Rays;
+  this->NumberOfShadowRays = img.ShadowRays;
+  this->NumberOfAmbientOcclusionRays = img.AORays;
   image->SetDimensions(width, height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   unsigned char* px = static_cast<unsigned char*>(image->GetScalarPointer());
@@ -282,4 +320,7 @@ void vtkShadingReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
      << "Falloff: " << (this->Falloff == VTK_ATTENUATION ? "VTKAttenuation" : "InverseSquare")
      << "\n";
   os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
+  os << indent << "AmbientOcclusionSamples: " << this->AmbientOcclusionSamples << "\n";
+  os << indent << "AmbientOcclusionDistance: " << this->AmbientOcclusionDistance << "\n";
 }

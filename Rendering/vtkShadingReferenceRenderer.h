@@ -19,6 +19,8 @@
  *   matrix); a mesh without them uses its face normals;
  * - polygons are fanned into triangles; strips are split; vertices and lines are ignored.
  *
+ * Shadows and ambient occlusion (off by default) are evaluated at the shading frequency.
+ *
  * Not supported (reported with vtkErrorMacro, the image is then empty): parallel projection.
  * Scalar colouring and textures are ignored (the property colours are used).
  */
@@ -67,6 +69,35 @@ public:
   vtkGetMacro(Falloff, int);
   ///@}
 
+  ///@{
+  /**
+   * Shadows: each light's diffuse and specular terms times its visibility (Embree occlusion rays
+   * from the shading point). Default off.
+   */
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Ambient occlusion: cosine-weighted hemisphere rays per shading point (0 = off, the default)
+   * and their length (<= 0: a tenth of the scene's bounding diagonal, the default). Negative
+   * sample counts and non-finite distances are rejected with an error.
+   */
+  void SetAmbientOcclusionSamples(int n);
+  vtkGetMacro(AmbientOcclusionSamples, int);
+  void SetAmbientOcclusionDistance(double d);
+  vtkGetMacro(AmbientOcclusionDistance, double);
+  ///@}
+
+  ///@{
+  /// Rays of the last Render(): primary, shadow and ambient-occlusion rays.
+  vtkGetMacro(NumberOfPrimaryRays, vtkIdType);
+  vtkGetMacro(NumberOfShadowRays, vtkIdType);
+  vtkGetMacro(NumberOfAmbientOcclusionRays, vtkIdType);
+  ///@}
+
   /**
    * Renders `renderer`'s scene at width x height into `image` (unsigned char RGB, origin at the
    * bottom-left as VTK's images). Returns false (with an error) when it cannot.
@@ -85,6 +116,12 @@ protected:
   int Frequency = FRAGMENT;
   int Falloff = INVERSE_SQUARE;
   int NumberOfBVHBuilds = 0;
+  bool Shadows = false;
+  int AmbientOcclusionSamples = 0;
+  double AmbientOcclusionDistance = 0.0;
+  vtkIdType NumberOfPrimaryRays = 0;
+  vtkIdType NumberOfShadowRays = 0;
+  vtkIdType NumberOfAmbientOcclusionRays = 0;
 
 private:
   vtkShadingReferenceRenderer(const vtkShadingReferenceRenderer&) = delete;

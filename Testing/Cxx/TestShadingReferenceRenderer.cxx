@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using glm::dvec3;
 
@@ -202,4 +203,53 @@ TEST(ShadingReferenceRenderer, RejectsWhatItCannotRender)
   EXPECT_FALSE(ref->Render(s.Renderer, 10, 10, img));
   EXPECT_EQ(catcher->Errors.size(), 2u);
   EXPECT_TRUE(catcher->ErrorContains("Parallel projection"));
+}
+
+TEST(ShadingReferenceRenderer, ShadowsAndAOOnlyWhenAsked)
+{
+  Scene s;
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(true);
+  light->SetConeAngle(90.0);
+  light->SetPosition(1.0, 1.5, 3.0);
+  light->SetIntensity(8.0);
+  s.Renderer->AddLight(light);
+  vtkNew<vtkShadingReferenceRenderer> ref;
+  vtkNew<vtkImageData> plain, lit;
+  ASSERT_TRUE(ref->Render(s.Renderer, 48, 48, plain));
+  EXPECT_GT(ref->GetNumberOfPrimaryRays(), 0);
+  EXPECT_EQ(ref->GetNumberOfShadowRays(), 0);
+  EXPECT_EQ(ref->GetNumberOfAmbientOcclusionRays(), 0);
+  ref->ShadowsOn();
+  ref->SetAmbientOcclusionSamples(8);
+  ASSERT_TRUE(ref->Render(s.Renderer, 48, 48, lit));
+  EXPECT_GT(ref->GetNumberOfShadowRays(), 0);
+  EXPECT_GT(ref->GetNumberOfAmbientOcclusionRays(), 0);
+  // Shadows and AO only remove light. On a tessellated sphere they change only a thin band: the
+  // facets near the terminator (where the interpolated normal still sees the light but the facet
+  // does not) and near-horizon AO rays hit the neighbouring facets, as in any ray tracer.
+  int brighter = 0, changed = 0, covered = 0;
+  for (int j = 0; j < 48; ++j)
+  {
+    for (int i = 0; i < 48; ++i)
+    {
+      bool diff = false;
+      for (int k = 0; k < 3; ++k)
+      {
+        brighter += Channel(lit, i, j, k) > Channel(plain, i, j, k) + 1 ? 1 : 0;
+        diff |= Channel(lit, i, j, k) != Channel(plain, i, j, k);
+      }
+      changed += diff ? 1 : 0;
+      covered += Channel(plain, i, j, 0) != 26 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(brighter, 0);
+  EXPECT_LT(changed, covered / 4);
+  vtkNew<vtkShadingTest::MessageCatcher> catcher;
+  catcher->Watch(ref);
+  ref->SetAmbientOcclusionSamples(-3);
+  ref->SetAmbientOcclusionDistance(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(catcher->Errors.size(), 2u);
+  EXPECT_EQ(ref->GetAmbientOcclusionSamples(), 8);
 }
