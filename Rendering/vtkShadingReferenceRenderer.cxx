@@ -3,6 +3,7 @@
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
+#include "vtkAlgorithm.h"
 #include "vtkBlinnPhongPass.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -51,6 +52,10 @@ dvec3 TransformPoint(vtkMatrix4x4* m, const dvec3& p)
 bool AddActor(vtkActor* actor, std::vector<vtkShadingCore::ReferenceMesh>& meshes)
 {
   vtkMapper* mapper = actor->GetMapper();
+  if (mapper && mapper->GetNumberOfInputConnections(0) > 0)
+  {
+    mapper->GetInputAlgorithm()->Update(); // bring the pipeline up to date, as a render would
+  }
   vtkPolyData* pd = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
   vtkProperty* prop = actor->GetProperty();
   if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() == 0 || !prop->GetLighting())

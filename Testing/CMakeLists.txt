@@ -32,6 +32,23 @@ if (VTKSHADING_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonWrapping.py")
   set_tests_properties(TestPythonWrapping PROPERTIES LABELS "python"
     ENVIRONMENT "PYTHONPATH=${VTKSHADING_PYTHONPATH}")
+  # The ParaView-style example scripts: each writes a PNG and compares it with its baseline.
+  set(_ex "${PROJECT_SOURCE_DIR}/Examples/Python")
+  set(_bl "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+  set(_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+  file(MAKE_DIRECTORY "${_out}")
+  add_test(NAME PythonExampleFrequenciesBunny
+    COMMAND "${Python3_EXECUTABLE}" "${_ex}/frequencies_bunny.py" "${VTKSHADING_DATA_DIR}/bunny.ply"
+      "${_out}/py-frequencies-bunny.png" "${_bl}/py-frequencies-bunny.png")
+  add_test(NAME PythonExampleWeightingSphere
+    COMMAND "${Python3_EXECUTABLE}" "${_ex}/weighting_sphere.py"
+      "${_out}/py-weighting-sphere.png" "${_bl}/py-weighting-sphere.png")
+  add_test(NAME PythonExampleFalloffShadows
+    COMMAND "${Python3_EXECUTABLE}" "${_ex}/falloff_shadows.py"
+      "${_out}/py-falloff-shadows.png" "${_bl}/py-falloff-shadows.png")
+  set_tests_properties(PythonExampleFrequenciesBunny PythonExampleWeightingSphere
+    PythonExampleFalloffShadows PROPERTIES LABELS "python;rendering"
+    ENVIRONMENT "PYTHONPATH=${VTKSHADING_PYTHONPATH}:${_ex}")
 endif ()
 
 if (VTKSHADING_BUILD_BENCHMARKS)

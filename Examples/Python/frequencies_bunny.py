@@ -1,0 +1,67 @@
+"""The bunny at the three shading frequencies, side by side (a ParaView-style pipeline).
+
+reader -> vtkVertexNormals -> mapper -> three renderers with vtkBlinnPhongPass (Face, Vertex,
+Fragment). Usage: frequencies_bunny.py BUNNY.ply OUT.png [BASELINE.png]
+"""
+import sys
+
+import vtkshading
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
+                                         vtkRenderWindow, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+
+import vtkshading_examples as ex
+
+display = ex.hold_display()
+reader = vtkPLYReader()
+reader.SetFileName(sys.argv[1])
+normals = vtkshading.vtkVertexNormals()
+normals.SetInputConnection(reader.GetOutputPort())
+normals.SetWeightingToAngle()
+normals.Update()
+bounds = normals.GetOutput().GetBounds()
+center = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
+size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetMultiSamples(0)
+window.SetSize(600, 220)
+for column, frequency in enumerate(("Face", "Vertex", "Fragment")):
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(normals.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetDiffuseColor(0.85, 0.6, 0.4)
+    actor.GetProperty().SetSpecular(0.4)
+    vtkshading.vtkBlinnPhongPass.SetActorSpecularPower(actor, 80.0)
+    renderer = vtkRenderer()
+    renderer.SetViewport(column / 3.0, 0.0, (column + 1) / 3.0, 1.0)
+    renderer.SetBackground(0.1, 0.1, 0.12)
+    renderer.SetAmbient(0.3, 0.3, 0.3)
+    renderer.AutomaticLightCreationOff()
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(True)
+    light.SetConeAngle(180)
+    light.SetPosition(center[0] + size, center[1] + size, center[2] + 2 * size)
+    light.SetIntensity(5.0 * size * size)
+    renderer.AddLight(light)
+    renderer.AddActor(actor)
+    shading = vtkshading.vtkBlinnPhongPass()
+    shading.SetDelegatePass(vtkRenderStepsPass())
+    getattr(shading, "SetFrequencyTo" + frequency)()
+    renderer.SetPass(shading)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(center)
+    camera.SetPosition(center[0], center[1], center[2] + 2.6 * size)
+    renderer.ResetCameraClippingRange()
+    window.AddRenderer(renderer)
+window.Render()
+grab = vtkWindowToImageFilter()
+grab.SetInput(window)
+grab.ReadFrontBufferOff()
+ex.write_png(grab, sys.argv[2])
+print("wrote", sys.argv[2])
+sys.exit(ex.check_baseline(sys.argv[2], sys.argv[3]) if len(sys.argv) > 3 else 0)

@@ -1,0 +1,71 @@
+"""Small helpers shared by the example scripts: display handling and baseline comparison."""
+import ctypes
+import ctypes.util
+import os
+import sys
+import time
+
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+
+
+def hold_display():
+    """Opens (and keeps) an X connection once the server accepts one.
+
+    Xvfb resets when its last client disconnects; a window opened during the reset fails. Holding
+    a connection for the life of the script avoids that race (rendering needs a display here).
+    """
+    name = ctypes.util.find_library("X11")
+    if not name or not os.environ.get("DISPLAY"):
+        return None
+    x11 = ctypes.CDLL(name)
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    for _ in range(100):
+        display = x11.XOpenDisplay(None)
+        if display:
+            return display
+        time.sleep(0.05)
+    return None
+
+
+def write_png(image_algorithm, path):
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(image_algorithm.GetOutputPort())
+    writer.Write()
+
+
+def check_baseline(path, baseline):
+    """Strict comparison (no shift, no averaging): every pixel within 2/255, mean within 0.2/255.
+
+    With VTKSHADING_WRITE_BASELINES=1 the image becomes the baseline instead. Returns an exit code.
+    """
+    if os.environ.get("VTKSHADING_WRITE_BASELINES") == "1":
+        with open(path, "rb") as src, open(baseline, "wb") as dst:
+            dst.write(src.read())
+        print("wrote baseline", baseline)
+        return 0
+    if not os.path.exists(baseline):
+        print("missing baseline", baseline, file=sys.stderr)
+        return 1
+    images = []
+    for p in (path, baseline):
+        r = vtkPNGReader()
+        r.SetFileName(p)
+        r.Update()
+        images.append(r.GetOutput())
+    a, b = images
+    if a.GetDimensions() != b.GetDimensions():
+        print("size differs:", a.GetDimensions(), "vs", b.GetDimensions(), file=sys.stderr)
+        return 1
+    sa, sb = a.GetPointData().GetScalars(), b.GetPointData().GetScalars()
+    worst, total, n = 0, 0, 0
+    for i in range(sa.GetNumberOfTuples()):
+        for k in range(3):
+            d = abs(int(sa.GetComponent(i, k)) - int(sb.GetComponent(i, k)))
+            worst = max(worst, d)
+            total += d
+            n += 1
+    mean = total / n
+    print("compared with %s: max %d/255, mean %.3f/255" % (os.path.basename(baseline), worst, mean))
+    return 0 if worst <= 2 and mean <= 0.2 else 1

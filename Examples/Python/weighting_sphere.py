@@ -1,0 +1,81 @@
+"""The four normal weightings on a coarse, irregular sphere, Phong-shaded side by side.
+
+source -> vtkVertexNormals (Uniform, Area, Angle, Max) -> mapper -> renderers with
+vtkBlinnPhongPass (Fragment). Usage: weighting_sphere.py OUT.png [BASELINE.png]
+"""
+import math
+import sys
+
+import vtkshading
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+from vtkmodules.vtkFiltersSources import vtkCubeSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
+                                         vtkRenderWindow, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+
+import vtkshading_examples as ex
+
+display = ex.hold_display()
+# A "cube sphere": a subdivided cube pushed onto the unit sphere. Its triangles vary in size and
+# shape, so the weightings give visibly different normals.
+cube = vtkCubeSource()
+triangles = vtkTriangleFilter()
+triangles.SetInputConnection(cube.GetOutputPort())
+clean = vtkCleanPolyData()
+clean.SetInputConnection(triangles.GetOutputPort())
+subdivide = vtkLinearSubdivisionFilter()
+subdivide.SetInputConnection(clean.GetOutputPort())
+subdivide.SetNumberOfSubdivisions(2)
+subdivide.Update()
+mesh = subdivide.GetOutput()
+points = mesh.GetPoints()
+for i in range(points.GetNumberOfPoints()):
+    x, y, z = points.GetPoint(i)
+    r = math.sqrt(x * x + y * y + z * z)
+    points.SetPoint(i, x / r, y / r, z / r)
+
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetMultiSamples(0)
+window.SetSize(640, 180)
+for column, weighting in enumerate(("Uniform", "Area", "Angle", "Max")):
+    normals = vtkshading.vtkVertexNormals()
+    normals.SetInputData(mesh)
+    getattr(normals, "SetWeightingTo" + weighting)()
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(normals.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetDiffuseColor(0.4, 0.6, 0.9)
+    actor.GetProperty().SetSpecular(0.6)
+    vtkshading.vtkBlinnPhongPass.SetActorSpecularPower(actor, 60.0)
+    renderer = vtkRenderer()
+    renderer.SetViewport(column / 4.0, 0.0, (column + 1) / 4.0, 1.0)
+    renderer.SetBackground(0.1, 0.1, 0.12)
+    renderer.SetAmbient(0.2, 0.2, 0.2)
+    renderer.AutomaticLightCreationOff()
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(True)
+    light.SetConeAngle(180)
+    light.SetPosition(1.5, 2.0, 3.0)
+    light.SetIntensity(14.0)
+    renderer.AddLight(light)
+    renderer.AddActor(actor)
+    shading = vtkshading.vtkBlinnPhongPass()
+    shading.SetDelegatePass(vtkRenderStepsPass())
+    shading.SetFrequencyToFragment()
+    renderer.SetPass(shading)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(0.4, 0.3, 4.2)
+    renderer.ResetCameraClippingRange()
+    window.AddRenderer(renderer)
+window.Render()
+grab = vtkWindowToImageFilter()
+grab.SetInput(window)
+grab.ReadFrontBufferOff()
+ex.write_png(grab, sys.argv[1])
+print("wrote", sys.argv[1])
+sys.exit(ex.check_baseline(sys.argv[1], sys.argv[2]) if len(sys.argv) > 2 else 0)
