@@ -105,11 +105,14 @@ endif ()
 
 set(VTKSHADING_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
 
+if (VTKSHADING_BUILD_TESTING)
+  enable_testing()
+endif ()
+
 if (VTKSHADING_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
 if (VTKSHADING_BUILD_TESTING)
-  enable_testing()
   add_subdirectory(Testing)
 endif ()

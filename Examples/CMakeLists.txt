@@ -1,1 +1,2 @@
 add_subdirectory(Study)
+add_subdirectory(vtkshade)

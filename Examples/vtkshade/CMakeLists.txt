@@ -1,0 +1,143 @@
+# vtkshade: the command-line renderer (installed), its image checker and its CTest cases ("cli").
+# InteractionStyle (for --interactive) depends on VTK::mpi, whose find_package(MPI COMPONENTS C)
+# needs the C language: without it MPI::MPI_C is never created and CMake's generate step fails.
+enable_language(C)
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingCore InteractionStyle
+  FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
+find_package(X11 REQUIRED)
+# The VTK:: targets were imported by the top-level find_package(VTK), so their link interfaces
+# (VTK::mpi -> MPI::MPI_C, VTK::jsoncpp -> JsonCpp::JsonCpp) are resolved there: the dependency
+# targets this directory's find_package(VTK) imported must be visible there too.
+get_property(_vtkshade_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+foreach (_target IN LISTS _vtkshade_imported)
+  if (NOT _target MATCHES "^(VTK|X11)::")
+    set_property(TARGET ${_target} PROPERTY IMPORTED_GLOBAL TRUE)
+  endif ()
+endforeach ()
+
+add_executable(vtkshade vtkshade.cxx vtkshadeDisplay.cxx)
+target_link_libraries(vtkshade PRIVATE vtkShading::Shading VTK::RenderingOpenGL2
+  VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore VTK::FiltersGeometry VTK::IOGeometry
+  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage X11::X11)
+vtk_module_autoinit(TARGETS vtkshade MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+install(TARGETS vtkshade RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+if (NOT VTKSHADING_BUILD_TESTING)
+  return ()
+endif ()
+add_executable(vtkshade-checkpng vtkshade-checkpng.cxx)
+target_link_libraries(vtkshade-checkpng PRIVATE VTK::IOImage VTK::CommonDataModel)
+
+set(_dir "${CMAKE_CURRENT_BINARY_DIR}/Testing")
+set(_bunny "${PROJECT_SOURCE_DIR}/Testing/Data/bunny.ply")
+set(_run "${CMAKE_CURRENT_SOURCE_DIR}/RunCase.cmake")
+
+add_test(NAME vtkshade.MakeInputs
+  COMMAND "${CMAKE_COMMAND}" "-DDIR=${_dir}" -P "${CMAKE_CURRENT_SOURCE_DIR}/MakeInputs.cmake")
+set_tests_properties(vtkshade.MakeInputs PROPERTIES LABELS "cli" FIXTURES_SETUP vtkshade_inputs)
+
+# vtkshade_ok(NAME PNG SIZE [STDOUT regex] ARGS ...): renders and checks the image.
+function (vtkshade_ok name png size)
+  cmake_parse_arguments(PARSE_ARGV 3 _ok "" "STDOUT" "ARGS")
+  string(REPLACE ";" "|" _args "${_ok_ARGS}")
+  set(_stdout)
+  if (DEFINED _ok_STDOUT)
+    set(_stdout "-DSTDOUT=${_ok_STDOUT}")
+  endif ()
+  add_test(NAME vtkshade.${name} COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshade>"
+    "-DARGS=${_args}" -DEXPECT=ok "-DPNG=${_dir}/${png}" -DSIZE=${size}
+    "-DCHECKER=$<TARGET_FILE:vtkshade-checkpng>" ${_stdout} -P "${_run}")
+  set_tests_properties(vtkshade.${name} PROPERTIES LABELS "cli" TIMEOUT 300
+    FIXTURES_REQUIRED vtkshade_inputs)
+endfunction ()
+
+# vtkshade_fail(NAME [STDERR regex] ARGS ...): a bad input or command line.
+function (vtkshade_fail name)
+  cmake_parse_arguments(PARSE_ARGV 1 _bad "" "STDERR" "ARGS")
+  string(REPLACE ";" "|" _args "${_bad_ARGS}")
+  set(_stderr)
+  if (DEFINED _bad_STDERR)
+    set(_stderr "-DSTDERR=${_bad_STDERR}")
+  endif ()
+  add_test(NAME vtkshade.Bad.${name} COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshade>"
+    "-DARGS=${_args}" -DEXPECT=fail ${_stderr} -P "${_run}")
+  set_tests_properties(vtkshade.Bad.${name} PROPERTIES LABELS "cli" TIMEOUT 120
+    FIXTURES_REQUIRED vtkshade_inputs)
+endfunction ()
+
+# The shipped bunny at each frequency with the defaults (GPU pass under xvfb-run).
+foreach (_freq IN ITEMS face vertex fragment)
+  vtkshade_ok(Bunny.${_freq} bunny_${_freq}.png 800x600
+    STDOUT "frequency: ${_freq}.*time: load [0-9.]+ s, normals [0-9.]+ s, render [0-9.]+ s \\(gpu"
+    ARGS "${_bunny}" -o "${_dir}/bunny_${_freq}.png" --frequency ${_freq})
+endforeach ()
+vtkshade_ok(Bunny.Default bunny_default.png 800x600 STDOUT "normals: area.*frequency: fragment"
+  ARGS "${_bunny}" -o "${_dir}/bunny_default.png")
+foreach (_freq IN ITEMS face vertex fragment)
+  vtkshade_ok(Bunny.CPU.${_freq} bunny_cpu_${_freq}.png 320x240 STDOUT "\\(cpu, 320x240\\)"
+    ARGS "${_bunny}" -o "${_dir}/bunny_cpu_${_freq}.png" --cpu --size 320x240
+    --frequency ${_freq})
+endforeach ()
+vtkshade_ok(Bunny.Options bunny_options.png 400x500 STDOUT "2 lights"
+  ARGS "${_bunny}" -o "${_dir}/bunny_options.png" --size 400x500 --weighting max
+  --light 10,12,20,500 --light -15,5,10,150,1,0.6,0.3 --ambient 0.3,0.3,0.4
+  --specular 0.6,300 --camera 40,20,1.3)
+foreach (_w IN ITEMS uniform angle)
+  vtkshade_ok(Bunny.Weighting.${_w} bunny_${_w}.png 320x240 STDOUT "normals: ${_w}"
+    ARGS "${_bunny}" -o "${_dir}/bunny_${_w}.png" --size 320x240 --weighting ${_w})
+endforeach ()
+vtkshade_ok(Bunny.ShadowsAO bunny_shadows_ao.png 320x240 STDOUT "shadows; AO 8 rays.*\\(cpu"
+  ARGS "${_bunny}" -o "${_dir}/bunny_shadows_ao.png" --size 320x240 --shadows --ao 8)
+vtkshade_ok(Bunny.Progress bunny_progress.png 160x120 STDOUT "normals: 100%"
+  ARGS "${_bunny}" -o "${_dir}/bunny_progress.png" --size 160x120 --progress)
+vtkshade_ok(Bunny.NoDisplay bunny_nodisplay.png 160x120 STDOUT "no X display.*\\(cpu"
+  ARGS "${_bunny}" -o "${_dir}/bunny_nodisplay.png" --size 160x120)
+set_property(TEST vtkshade.Bunny.NoDisplay PROPERTY ENVIRONMENT "DISPLAY=")
+vtkshade_ok(Bunny.Quiet bunny_quiet.png 160x120 STDOUT "^$"
+  ARGS "${_bunny}" -o "${_dir}/bunny_quiet.png" --size 160x120 --quiet)
+
+# Every reader: a tetrahedron in each format.
+foreach (_file IN ITEMS tet.obj tet.stl tet.vtk tetgrid.vtk tet.vtp tet.gltf)
+  vtkshade_ok(Format.${_file} ${_file}.png 200x200
+    ARGS "${_dir}/${_file}" -o "${_dir}/${_file}.png" --size 200x200 --camera 30,20,1)
+endforeach ()
+
+# Bad inputs.
+vtkshade_fail(MissingFile STDERR "cannot open .*No such file"
+  ARGS "${_dir}/missing.ply" -o "${_dir}/x.png")
+vtkshade_fail(GarbagePLY STDERR "garbage.ply" ARGS "${_dir}/garbage.ply" -o "${_dir}/x.png")
+vtkshade_fail(CorruptPLY STDERR "corrupt.ply" ARGS "${_dir}/corrupt.ply" -o "${_dir}/x.png")
+vtkshade_fail(TruncatedPLY STDERR "truncated.ply" ARGS "${_dir}/truncated.ply" -o "${_dir}/x.png")
+vtkshade_fail(PointsOnlyPLY STDERR "no polygons" ARGS "${_dir}/points.ply" -o "${_dir}/x.png")
+vtkshade_fail(PointsOnlyVTK STDERR "no polygons" ARGS "${_dir}/points.vtk" -o "${_dir}/x.png")
+vtkshade_fail(EmptyOBJ STDERR "empty" ARGS "${_dir}/empty.obj" -o "${_dir}/x.png")
+vtkshade_fail(GarbageOBJ STDERR "garbage.obj" ARGS "${_dir}/garbage.obj" -o "${_dir}/x.png")
+vtkshade_fail(GarbageVTP STDERR "garbage.vtp" ARGS "${_dir}/garbage.vtp" -o "${_dir}/x.png")
+vtkshade_fail(GarbageVTK STDERR "garbage.vtk" ARGS "${_dir}/garbage.vtk" -o "${_dir}/x.png")
+vtkshade_fail(GarbageGLTF STDERR "garbage.gltf" ARGS "${_dir}/garbage.gltf" -o "${_dir}/x.png")
+vtkshade_fail(UnknownExtension STDERR "unsupported file type '.xyz'"
+  ARGS "${_dir}/mesh.xyz" -o "${_dir}/x.png")
+vtkshade_fail(Directory STDERR "directory" ARGS "${_dir}" -o "${_dir}/x.png")
+vtkshade_fail(NoExtent STDERR "no extent" ARGS "${_dir}/flat.obj" -o "${_dir}/x.png")
+vtkshade_fail(UnwritableOutput STDERR "cannot write"
+  ARGS "${_bunny}" -o "${_dir}/no/such/folder/x.png" --size 64x48 --cpu)
+
+# Nonsense options.
+vtkshade_fail(UnknownFlag STDERR "unknown option '--bogus'" ARGS "${_bunny}" -o x.png --bogus)
+vtkshade_fail(MissingOutput STDERR "no output file" ARGS "${_bunny}")
+vtkshade_fail(NoInput STDERR "no input file" ARGS -o x.png)
+vtkshade_fail(TwoInputs STDERR "more than one input" ARGS "${_bunny}" "${_bunny}" -o x.png)
+vtkshade_fail(BadFrequency STDERR "unknown frequency 'foo'"
+  ARGS "${_bunny}" -o x.png --frequency foo)
+vtkshade_fail(BadWeighting STDERR "unknown weighting" ARGS "${_bunny}" -o x.png --weighting x)
+vtkshade_fail(SizeZero STDERR "--size width" ARGS "${_bunny}" -o x.png --size 0x0)
+vtkshade_fail(SizeNoX STDERR "--size takes WxH" ARGS "${_bunny}" -o x.png --size 800)
+vtkshade_fail(SizeFraction STDERR "--size height" ARGS "${_bunny}" -o x.png --size 80x6.5)
+vtkshade_fail(BadLightNumber STDERR "bad number 'x'" ARGS "${_bunny}" -o x.png --light 1,2,x,1)
+vtkshade_fail(BadLightCount STDERR "--light takes" ARGS "${_bunny}" -o x.png --light 1,2,3)
+vtkshade_fail(NegativeLight STDERR "negative" ARGS "${_bunny}" -o x.png --light 1,2,3,-1)
+vtkshade_fail(BadAmbient STDERR "--ambient" ARGS "${_bunny}" -o x.png --ambient 1,1)
+vtkshade_fail(BadSpecular STDERR "--specular" ARGS "${_bunny}" -o x.png --specular 0.5,-2)
+vtkshade_fail(BadAO STDERR "--ao" ARGS "${_bunny}" -o x.png --ao -1)
+vtkshade_fail(BadCamera STDERR "--camera" ARGS "${_bunny}" -o x.png --camera 1,2,0)
+vtkshade_fail(MissingValue STDERR "needs a value" ARGS "${_bunny}" -o x.png --size)

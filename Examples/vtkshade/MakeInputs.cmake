@@ -1,0 +1,71 @@
+# Writes the test inputs of vtkshade into DIR (cmake -DDIR=... -P MakeInputs.cmake): small valid
+# meshes in every text format the tool reads, and the corrupt and degenerate files of the
+# bad-input tests. Nothing binary is committed.
+if (NOT DIR)
+  message(FATAL_ERROR "MakeInputs.cmake: set -DDIR=<output folder>")
+endif ()
+file(MAKE_DIRECTORY "${DIR}")
+
+# A tetrahedron in each format.
+file(WRITE "${DIR}/tet.obj" "# tetrahedron\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+  "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+file(WRITE "${DIR}/tet.stl" "solid tet\n"
+  " facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n   vertex 1 0 0\n"
+  "  endloop\n endfacet\n"
+  " facet normal 0 -1 0\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 0 1\n"
+  "  endloop\n endfacet\n"
+  " facet normal -1 0 0\n  outer loop\n   vertex 0 0 0\n   vertex 0 0 1\n   vertex 0 1 0\n"
+  "  endloop\n endfacet\n"
+  " facet normal 1 1 1\n  outer loop\n   vertex 1 0 0\n   vertex 0 1 0\n   vertex 0 0 1\n"
+  "  endloop\n endfacet\n"
+  "endsolid tet\n")
+file(WRITE "${DIR}/tet.vtk" "# vtk DataFile Version 3.0\ntetrahedron\nASCII\nDATASET POLYDATA\n"
+  "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+# An unstructured grid (one tetra cell): its surface is extracted with vtkGeometryFilter.
+file(WRITE "${DIR}/tetgrid.vtk" "# vtk DataFile Version 3.0\ntetra cell\nASCII\n"
+  "DATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\n"
+  "CELL_TYPES 1\n10\n")
+file(WRITE "${DIR}/tet.vtp" "<?xml version=\"1.0\"?>\n"
+  "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+  "<Piece NumberOfPoints=\"4\" NumberOfPolys=\"4\">\n"
+  "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+  "0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n"
+  "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">"
+  "0 2 1 0 1 3 0 3 2 1 2 3</DataArray>\n"
+  "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 6 9 12</DataArray></Polys>\n"
+  "</Piece>\n</PolyData>\n</VTKFile>\n")
+# glTF with its buffer embedded (4 float32 vec3 positions, then 12 uint16 indices).
+file(WRITE "${DIR}/tet.gltf" "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,"
+  "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+  "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+  "\"buffers\":[{\"byteLength\":72,\"uri\":\"data:application/octet-stream;base64,"
+  "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAACAAEAAAABAAMAAAADAAIAAQACAAMA"
+  "\"}],\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},"
+  "{\"buffer\":0,\"byteOffset\":48,\"byteLength\":24}],"
+  "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\","
+  "\"min\":[0,0,0],\"max\":[1,1,1]},"
+  "{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}]}\n")
+
+# Bad inputs.
+file(WRITE "${DIR}/garbage.ply" "this is not a PLY file\n%%% just some garbage\n")
+# A valid header followed by a body that is not numbers.
+file(WRITE "${DIR}/corrupt.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+  "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+  "end_header\n0 0 0\nbanana 1 0\n")
+# A header that promises more data than the binary body has.
+file(WRITE "${DIR}/truncated.ply" "ply\nformat binary_little_endian 1.0\nelement vertex 1000\n"
+  "property float x\nproperty float y\nproperty float z\nelement face 1000\n"
+  "property list uchar int vertex_indices\nend_header\nxyz")
+# Only vertices, no faces.
+file(WRITE "${DIR}/points.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+  "property float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")
+file(WRITE "${DIR}/points.vtk" "# vtk DataFile Version 3.0\npoints\nASCII\nDATASET POLYDATA\n"
+  "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nVERTICES 1 4\n3 0 1 2\n")
+file(WRITE "${DIR}/empty.obj" "")
+file(WRITE "${DIR}/garbage.obj" "hello world\nthis is not an OBJ file\n")
+file(WRITE "${DIR}/garbage.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\">\n<broken")
+file(WRITE "${DIR}/garbage.vtk" "not a legacy VTK file\n")
+file(WRITE "${DIR}/garbage.gltf" "{ \"asset\": not json")
+file(WRITE "${DIR}/mesh.xyz" "1 2 3\n")
+# All points the same: faces, but no extent.
+file(WRITE "${DIR}/flat.obj" "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n")
