@@ -51,6 +51,14 @@ if (VTKSHADING_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${VTKSHADING_PYTHONPATH}:${_ex}")
 endif ()
 
+# The installed package as a user sees it: Testing/Consumer, the Python package and the C++
+# examples of Examples/Cxx, each built or imported from outside the tree against an install.
+if (NOT VTKSHADING_SANITIZE AND VTKSHADING_WRAP_PYTHON)
+  add_test(NAME InstalledPackage
+    COMMAND bash "${PROJECT_SOURCE_DIR}/.ci/consumer-check" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(InstalledPackage PROPERTIES LABELS "install" TIMEOUT 900)
+endif ()
+
 if (VTKSHADING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()
