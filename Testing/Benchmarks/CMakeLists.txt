@@ -4,3 +4,19 @@ target_link_libraries(vtkshading-bench-normals PRIVATE vtkShading::Shading vtksh
 # A quick run of the benchmark executable keeps it working (a smoke test, no timing asserted).
 add_test(NAME BenchVertexNormalsSmoke COMMAND vtkshading-bench-normals --quick)
 set_tests_properties(BenchVertexNormalsSmoke PROPERTIES LABELS "bench")
+
+# Frame time of vtkBlinnPhongPass against stock VTK shading (renders: run under `xvfb-run -a`).
+# Built with the rendering tests, linked like them (not InteractionStyle, see
+# Testing/Rendering/CMakeLists.txt). option() here as Testing/ adds this directory first.
+option(VTKSHADING_BUILD_RENDERING_TESTS "Build the rendering tests" ON)
+if (VTKSHADING_BUILD_RENDERING_TESTS)
+  find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 FiltersSources)
+  find_package(X11 REQUIRED)
+  add_executable(vtkshading-bench-pass BenchBlinnPhongPass.cxx
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering/vtkBlinnPhongTestDisplay.cxx")
+  target_link_libraries(vtkshading-bench-pass PRIVATE vtkShading::Shading
+    VTK::RenderingOpenGL2 VTK::FiltersSources X11::X11)
+  vtk_module_autoinit(TARGETS vtkshading-bench-pass MODULES VTK::RenderingOpenGL2)
+  add_test(NAME BenchBlinnPhongPassSmoke COMMAND vtkshading-bench-pass --quick)
+  set_tests_properties(BenchBlinnPhongPassSmoke PROPERTIES LABELS "bench" TIMEOUT 300)
+endif ()
