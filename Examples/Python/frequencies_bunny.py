@@ -7,9 +7,7 @@ import sys
 
 import vtkshading
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
-from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 
 import vtkshading_examples as ex
 
@@ -29,35 +27,14 @@ window.SetOffScreenRendering(1)
 window.SetMultiSamples(0)
 window.SetSize(600, 220)
 for column, frequency in enumerate(("Face", "Vertex", "Fragment")):
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetDiffuseColor(0.85, 0.6, 0.4)
-    actor.GetProperty().SetSpecular(0.4)
-    vtkshading.vtkBlinnPhongPass.SetActorSpecularPower(actor, 80.0)
-    renderer = vtkRenderer()
-    renderer.SetViewport(column / 3.0, 0.0, (column + 1) / 3.0, 1.0)
-    renderer.SetBackground(0.1, 0.1, 0.12)
-    renderer.SetAmbient(0.3, 0.3, 0.3)
-    renderer.AutomaticLightCreationOff()
-    light = vtkLight()
-    light.SetLightTypeToSceneLight()
-    light.SetPositional(True)
-    light.SetConeAngle(180)
-    light.SetPosition(center[0] + size, center[1] + size, center[2] + 2 * size)
-    light.SetIntensity(5.0 * size * size)
-    renderer.AddLight(light)
-    renderer.AddActor(actor)
-    shading = vtkshading.vtkBlinnPhongPass()
-    shading.SetDelegatePass(vtkRenderStepsPass())
-    getattr(shading, "SetFrequencyTo" + frequency)()
-    renderer.SetPass(shading)
+    renderer = ex.add_view(window, (column / 3.0, 0.0, (column + 1) / 3.0, 1.0),
+                           normals.GetOutputPort(), (0.85, 0.6, 0.4),
+                           (center[0] + size, center[1] + size, center[2] + 2 * size),
+                           5.0 * size * size, 0.3, frequency)
     camera = renderer.GetActiveCamera()
     camera.SetFocalPoint(center)
     camera.SetPosition(center[0], center[1], center[2] + 2.6 * size)
     renderer.ResetCameraClippingRange()
-    window.AddRenderer(renderer)
 window.Render()
 grab = vtkWindowToImageFilter()
 grab.SetInput(window)

@@ -6,6 +6,10 @@ import sys
 import time
 
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+
+import vtkshading
 
 
 def hold_display():
@@ -26,6 +30,37 @@ def hold_display():
             return display
         time.sleep(0.05)
     return None
+
+
+def add_view(window, viewport, port, colour, light_position, intensity, ambient, frequency):
+    """A renderer in `viewport` of `window` showing `port`'s mesh, lit by one point light and
+    shaded by vtkBlinnPhongPass at `frequency` ("Face", "Vertex" or "Fragment")."""
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(port)
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetDiffuseColor(*colour)
+    actor.GetProperty().SetSpecular(0.5)
+    vtkshading.vtkBlinnPhongPass.SetActorSpecularPower(actor, 70.0)
+    renderer = vtkRenderer()
+    renderer.SetViewport(*viewport)
+    renderer.SetBackground(0.1, 0.1, 0.12)
+    renderer.SetAmbient(ambient, ambient, ambient)
+    renderer.AutomaticLightCreationOff()
+    light = vtkLight()
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(True)
+    light.SetConeAngle(180)
+    light.SetPosition(*light_position)
+    light.SetIntensity(intensity)
+    renderer.AddLight(light)
+    renderer.AddActor(actor)
+    shading = vtkshading.vtkBlinnPhongPass()
+    shading.SetDelegatePass(vtkRenderStepsPass())
+    getattr(shading, "SetFrequencyTo" + frequency)()
+    renderer.SetPass(shading)
+    window.AddRenderer(renderer)
+    return renderer
 
 
 def write_png(image_algorithm, path):

@@ -10,9 +10,7 @@ import vtkshading
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
-from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 
 import vtkshading_examples as ex
 
@@ -43,35 +41,13 @@ for column, weighting in enumerate(("Uniform", "Area", "Angle", "Max")):
     normals = vtkshading.vtkVertexNormals()
     normals.SetInputData(mesh)
     getattr(normals, "SetWeightingTo" + weighting)()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetDiffuseColor(0.4, 0.6, 0.9)
-    actor.GetProperty().SetSpecular(0.6)
-    vtkshading.vtkBlinnPhongPass.SetActorSpecularPower(actor, 60.0)
-    renderer = vtkRenderer()
-    renderer.SetViewport(column / 4.0, 0.0, (column + 1) / 4.0, 1.0)
-    renderer.SetBackground(0.1, 0.1, 0.12)
-    renderer.SetAmbient(0.2, 0.2, 0.2)
-    renderer.AutomaticLightCreationOff()
-    light = vtkLight()
-    light.SetLightTypeToSceneLight()
-    light.SetPositional(True)
-    light.SetConeAngle(180)
-    light.SetPosition(1.5, 2.0, 3.0)
-    light.SetIntensity(14.0)
-    renderer.AddLight(light)
-    renderer.AddActor(actor)
-    shading = vtkshading.vtkBlinnPhongPass()
-    shading.SetDelegatePass(vtkRenderStepsPass())
-    shading.SetFrequencyToFragment()
-    renderer.SetPass(shading)
+    renderer = ex.add_view(window, (column / 4.0, 0.0, (column + 1) / 4.0, 1.0),
+                           normals.GetOutputPort(), (0.4, 0.6, 0.9), (1.5, 2.0, 3.0), 14.0,
+                           0.2, "Fragment")
     camera = renderer.GetActiveCamera()
     camera.SetFocalPoint(0, 0, 0)
     camera.SetPosition(0.4, 0.3, 4.2)
     renderer.ResetCameraClippingRange()
-    window.AddRenderer(renderer)
 window.Render()
 grab = vtkWindowToImageFilter()
 grab.SetInput(window)

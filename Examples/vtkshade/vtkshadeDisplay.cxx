@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The X connection of vtkshade (kept apart: Xlib's macros clash with VTK's headers).
+// The X connection of vtkshade, also used by the rendering tests and benchmarks (kept apart:
+// Xlib's macros clash with VTK's headers).
 #include <X11/Xlib.h>
 
 #include <chrono>
@@ -11,7 +12,7 @@ namespace vtkshade
 
 // Opens the display named by $DISPLAY, or returns nullptr when there is none. Xvfb resets itself
 // when its last client disconnects and refuses connections meanwhile, so a set $DISPLAY is
-// retried for about two seconds. The connection is held while the tool renders, so the server
+// retried for about five seconds. The connection is held while the tool renders, so the server
 // cannot reset under the render window.
 void* OpenDisplay()
 {
@@ -20,7 +21,7 @@ void* OpenDisplay()
   {
     return nullptr;
   }
-  for (int attempt = 0; attempt < 40; ++attempt)
+  for (int attempt = 0; attempt < 100; ++attempt)
   {
     if (Display* d = XOpenDisplay(nullptr))
     {

@@ -46,10 +46,10 @@
 #include <string>
 #include <vector>
 
-namespace vtkBlinnPhongTest
+namespace vtkshade
 {
-// Testing/Rendering/vtkBlinnPhongTestDisplay.cxx (kept apart: Xlib's macros clash with VTK's).
-void* OpenDisplayWithRetry();
+// Examples/vtkshade/vtkshadeDisplay.cxx (kept apart: Xlib's macros clash with VTK's).
+void* OpenDisplay();
 void CloseDisplay(void* display);
 }
 
@@ -236,7 +236,7 @@ int main(int argc, char* argv[])
   const int warmup = 3;
 
   // Xvfb resets when its last client disconnects: hold one connection for the whole run.
-  void* display = vtkBlinnPhongTest::OpenDisplayWithRetry();
+  void* display = vtkshade::OpenDisplay();
   if (!display)
   {
     std::fprintf(stderr, "no X display (run under xvfb-run -a)\n");
@@ -256,7 +256,7 @@ int main(int argc, char* argv[])
   if (!mesh->GetPointData()->GetNormals())
   {
     std::fprintf(stderr, "vtkVertexNormals produced no point normals\n");
-    vtkBlinnPhongTest::CloseDisplay(display);
+    vtkshade::CloseDisplay(display);
     return 1;
   }
 
@@ -356,6 +356,6 @@ int main(int argc, char* argv[])
   {
     v.Window->Finalize();
   }
-  vtkBlinnPhongTest::CloseDisplay(display);
+  vtkshade::CloseDisplay(display);
   return status;
 }

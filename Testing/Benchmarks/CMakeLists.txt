@@ -13,7 +13,7 @@ if (VTKSHADING_BUILD_RENDERING_TESTS)
   find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 FiltersSources)
   find_package(X11 REQUIRED)
   add_executable(vtkshading-bench-pass BenchBlinnPhongPass.cxx
-    "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering/vtkBlinnPhongTestDisplay.cxx")
+    "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
   target_link_libraries(vtkshading-bench-pass PRIVATE vtkShading::Shading
     VTK::RenderingOpenGL2 VTK::FiltersSources X11::X11)
   vtk_module_autoinit(TARGETS vtkshading-bench-pass MODULES VTK::RenderingOpenGL2)

@@ -22,9 +22,10 @@
 #include <map>
 #include <set>
 
-namespace vtkBlinnPhongTest
+namespace vtkshade
 {
-void* OpenDisplayWithRetry();
+// Examples/vtkshade/vtkshadeDisplay.cxx (kept apart: Xlib's macros clash with VTK's).
+void* OpenDisplay();
 void CloseDisplay(void* display);
 }
 
@@ -33,12 +34,12 @@ using namespace vtkBlinnPhongTest;
 namespace
 {
 
-// One X connection for the whole run (see vtkBlinnPhongTestDisplay.cxx).
+// One X connection for the whole run (see Examples/vtkshade/vtkshadeDisplay.cxx).
 class KeepDisplayOpen : public ::testing::Environment
 {
 public:
-  void SetUp() override { this->Display = vtkBlinnPhongTest::OpenDisplayWithRetry(); }
-  void TearDown() override { vtkBlinnPhongTest::CloseDisplay(this->Display); }
+  void SetUp() override { this->Display = vtkshade::OpenDisplay(); }
+  void TearDown() override { vtkshade::CloseDisplay(this->Display); }
   void* Display = nullptr;
 };
 ::testing::Environment* const kKeepDisplayOpen =
