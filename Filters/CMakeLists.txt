@@ -7,10 +7,12 @@ set(_vtkshading_classes
 set(_vtkshading_nowrap_headers
   vtkShadingNormalsCore.h
   ../Rendering/vtkBlinnPhongCore.h
-  ../Rendering/vtkShadingReference.h)
+  ../Rendering/vtkShadingReference.h
+  ../Rendering/vtkShadingSceneLights.h)
 # The CPU reference renderer: VTK-free (Embree + GLM), compiled into the module's library.
 set(_vtkshading_sources
-  ../Rendering/vtkShadingReference.cxx)
+  ../Rendering/vtkShadingReference.cxx
+  ../Rendering/vtkShadingSceneLights.cxx)
 vtk_module_add_module(vtkShading::Shading
   CLASSES ${_vtkshading_classes}
   SOURCES ${_vtkshading_sources}

@@ -2,15 +2,13 @@
 #include "vtkBlinnPhongPass.h"
 
 #include "vtkBlinnPhongGLSL.h"
+#include "vtkShadingSceneLights.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkInformation.h"
 #include "vtkInformationDoubleKey.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkLightingMapPass.h"
-#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
@@ -342,15 +340,15 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   {
     userLight = oren->GetUserLightTransform();
   }
-  auto toView = [&](const double w[3], bool sceneLight, double out[3])
+  auto toView = [&](const glm::dvec3& w, bool followsCamera, double out[3])
   {
-    const double p[4] = { w[0], w[1], w[2], 1.0 };
+    const double p[4] = { w.x, w.y, w.z, 1.0 };
     double q[4];
     view->MultiplyPoint(p, q);
     out[0] = q[0];
     out[1] = q[1];
     out[2] = q[2];
-    if (!sceneLight && userLight)
+    if (followsCamera && userLight)
     {
       userLight->TransformPoint(out, out);
     }
@@ -361,16 +359,12 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   {
     in.Ambient[k] = static_cast<float>(ia[k]);
   }
+  // The renderer's lights as the model sees them (shared with the CPU reference renderer), in
+  // world coordinates; the uniforms take them in view coordinates. Falloff is a uniform.
   in.NumberOfLights = 0;
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  vtkLight* light;
-  for (lights->InitTraversal(it); (light = lights->GetNextLight(it));)
+  for (const vtkShadingScene::SceneLight& sl :
+    vtkShadingScene::Lights(ren, vtkShadingCore::Falloff::InverseSquare))
   {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
     if (in.NumberOfLights == MaximumNumberOfLights)
     {
       if (!in.WarnedTooManyLights)
@@ -382,10 +376,10 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
       break;
     }
     const int i = in.NumberOfLights++;
-    const bool scene = light->LightTypeIsSceneLight();
+    const vtkShadingCore::BlinnPhongLight& light = sl.Light;
     double pos[3], focal[3];
-    toView(light->GetTransformedPosition(), scene, pos);
-    toView(light->GetTransformedFocalPoint(), scene, focal);
+    toView(light.Position, sl.FollowsCamera, pos);
+    toView(sl.FocalPoint, sl.FollowsCamera, focal);
     double toLight[3] = { pos[0] - focal[0], pos[1] - focal[1], pos[2] - focal[2] };
     double len =
       std::sqrt(toLight[0] * toLight[0] + toLight[1] * toLight[1] + toLight[2] * toLight[2]);
@@ -394,24 +388,19 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
       toLight[0] = toLight[1] = 0.0;
       toLight[2] = len = 1.0;
     }
-    const double intensity = light->GetIntensity();
-    const double* dc = light->GetDiffuseColor();
-    const double* sc = light->GetSpecularColor();
-    const double* att = light->GetAttenuationValues();
     for (int k = 0; k < 3; ++k)
     {
       in.Position[i][k] = static_cast<float>(pos[k]);
       in.ToLight[i][k] = static_cast<float>(toLight[k] / len);
       in.SpotDirection[i][k] = -in.ToLight[i][k];
-      in.DiffuseI[i][k] = static_cast<float>(intensity * dc[k]);
-      in.SpecularI[i][k] = static_cast<float>(intensity * sc[k]);
-      in.Attenuation[i][k] = static_cast<float>(att[k]);
+      in.DiffuseI[i][k] = static_cast<float>(light.DiffuseI[k]);
+      in.SpecularI[i][k] = static_cast<float>(light.SpecularI[k]);
+      in.Attenuation[i][k] = static_cast<float>(light.Attenuation[k]);
     }
-    in.Positional[i] = light->GetPositional() ? 1 : 0;
-    in.Spot[i] = (light->GetPositional() && light->GetConeAngle() < 90.0) ? 1 : 0;
-    in.CosCone[i] =
-      static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle())));
-    in.SpotExponent[i] = static_cast<float>(std::max(0.0, light->GetExponent()));
+    in.Positional[i] = light.Positional ? 1 : 0;
+    in.Spot[i] = light.Spot ? 1 : 0;
+    in.CosCone[i] = static_cast<float>(light.CosCone);
+    in.SpotExponent[i] = static_cast<float>(light.SpotExponent);
   }
 
   this->PreRender(s);

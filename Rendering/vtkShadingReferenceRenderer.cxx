@@ -13,8 +13,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationDoubleKey.h"
 #include "vtkIntArray.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMapper.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -25,6 +23,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadingReference.h"
+#include "vtkShadingSceneLights.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
@@ -224,59 +223,12 @@ bool vtkShadingReferenceRenderer::Render(
   scene.AODistance = this->AmbientOcclusionDistance;
   scene.Background = V3(ren->GetBackground());
 
-  // Lights in world coordinates.
-  vtkNew<vtkMatrix4x4> camToWorld;
-  camToWorld->DeepCopy(cam->GetViewTransformMatrix());
-  camToWorld->Invert();
-  vtkLightCollection* lights = ren->GetLights();
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
+  const vtkShadingCore::Falloff falloff = this->Falloff == VTK_ATTENUATION
+    ? vtkShadingCore::Falloff::VTKAttenuation
+    : vtkShadingCore::Falloff::InverseSquare;
+  for (const vtkShadingScene::SceneLight& sl : vtkShadingScene::Lights(ren, falloff))
   {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
-    {
-      continue;
-    }
-    dvec3 pos = V3(light->GetPosition()), focal = V3(light->GetFocalPoint());
-    if (light->LightTypeIsHeadlight())
-    {
-      pos = V3(cam->GetPosition());
-      focal = V3(cam->GetFocalPoint());
-    }
-    else if (light->LightTypeIsCameraLight())
-    {
-      pos = TransformPoint(camToWorld, pos);
-      focal = TransformPoint(camToWorld, focal);
-    }
-    else if (vtkMatrix4x4* lm = light->GetTransformMatrix())
-    {
-      pos = TransformPoint(lm, pos);
-      focal = TransformPoint(lm, focal);
-    }
-    vtkShadingCore::BlinnPhongLight l;
-    l.DiffuseI = light->GetIntensity() * V3(light->GetDiffuseColor());
-    l.SpecularI = light->GetIntensity() * V3(light->GetSpecularColor());
-    l.Positional = light->GetPositional() != 0;
-    const dvec3 axis = focal - pos;
-    const double al = std::sqrt(glm::dot(axis, axis));
-    if (l.Positional)
-    {
-      l.Position = pos;
-      l.Mode = this->Falloff == VTK_ATTENUATION ? vtkShadingCore::Falloff::VTKAttenuation
-                                                : vtkShadingCore::Falloff::InverseSquare;
-      l.Attenuation = V3(light->GetAttenuationValues());
-      if (light->GetConeAngle() < 90.0 && al > 0.0)
-      {
-        l.Spot = true;
-        l.SpotDirection = axis / al;
-        l.CosCone = std::cos(light->GetConeAngle() * 3.14159265358979323846 / 180.0);
-        l.SpotExponent = light->GetExponent();
-      }
-    }
-    else
-    {
-      l.ToLight = al > 0.0 ? -axis / al : dvec3(0.0, 0.0, 1.0);
-    }
-    scene.Lights.push_back(l);
+    scene.Lights.push_back(sl.Light);
   }
 
   vtkShadingCore::ReferenceRenderer renderer;

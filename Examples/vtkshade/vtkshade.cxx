@@ -2,7 +2,6 @@
 // vtkshade: renders a mesh file to a PNG with vtkVertexNormals and vtkBlinnPhongPass (or, with
 // --cpu, --shadows or --ao, or without a display, with the CPU reference renderer).
 #include "vtkBlinnPhongPass.h"
-#include "vtkShadingReference.h"
 #include "vtkShadingReferenceRenderer.h"
 #include "vtkVertexNormals.h"
 
@@ -10,10 +9,8 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataGeometryFilter.h"
-#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkGLTFReader.h"
@@ -775,85 +772,6 @@ std::vector<Light> DefaultRig(vtkCamera* camera, const double centre[3], double 
   return rig;
 }
 
-// Converts the rendered scene into a vtkShadingCore scene and renders it with the VTK-free CPU
-// renderer, with shadows and ambient occlusion (which vtkShadingReferenceRenderer does not
-// expose yet).
-void RenderCore(vtkPolyData* mesh, vtkProperty* property, double power,
-  const std::vector<Light>& lights, vtkRenderer* renderer, const Options& o, vtkImageData* image)
-{
-  vtkShadingCore::ReferenceScene scene;
-  vtkShadingCore::ReferenceMesh m;
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
-  m.Points.resize(n);
-  m.Normals.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3], v[3];
-    mesh->GetPoint(i, p);
-    normals->GetTuple(i, v);
-    m.Points[i] = glm::dvec3(p[0], p[1], p[2]);
-    m.Normals[i] = glm::dvec3(v[0], v[1], v[2]);
-  }
-  vtkCellArray* polys = mesh->GetPolys();
-  m.Triangles.reserve(polys->GetNumberOfCells());
-  vtkIdType npts;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    for (vtkIdType k = 1; k + 1 < npts; ++k)
-    {
-      m.Triangles.emplace_back(static_cast<uint32_t>(ids[0]), static_cast<uint32_t>(ids[k]),
-        static_cast<uint32_t>(ids[k + 1]));
-    }
-  }
-  const double* ac = property->GetAmbientColor();
-  const double* dc = property->GetDiffuseColor();
-  const double* sc = property->GetSpecularColor();
-  m.Material.Ambient = property->GetAmbient() * glm::dvec3(ac[0], ac[1], ac[2]);
-  m.Material.Diffuse = property->GetDiffuse() * glm::dvec3(dc[0], dc[1], dc[2]);
-  m.Material.Specular = property->GetSpecular() * glm::dvec3(sc[0], sc[1], sc[2]);
-  m.Material.Power = power;
-  scene.Meshes.push_back(std::move(m));
-  for (const Light& l : lights)
-  {
-    vtkShadingCore::BlinnPhongLight bl;
-    bl.Positional = true;
-    bl.Position = glm::dvec3(l.Position[0], l.Position[1], l.Position[2]);
-    bl.DiffuseI = l.Intensity * glm::dvec3(l.Color[0], l.Color[1], l.Color[2]);
-    bl.SpecularI = bl.DiffuseI;
-    bl.Mode = vtkShadingCore::Falloff::InverseSquare;
-    scene.Lights.push_back(bl);
-  }
-  const double* ia = renderer->GetAmbient();
-  const double* bg = renderer->GetBackground();
-  scene.Ambient = glm::dvec3(ia[0], ia[1], ia[2]);
-  scene.Background = glm::dvec3(bg[0], bg[1], bg[2]);
-  scene.Shadows = o.Shadows;
-  scene.AOSamples = o.AOSamples;
-
-  vtkShadingCore::ReferenceRenderer core;
-  core.SetScene(scene);
-  vtkCamera* cam = renderer->GetActiveCamera();
-  vtkShadingCore::ReferenceCamera rc;
-  const double* pos = cam->GetPosition();
-  const double* fp = cam->GetFocalPoint();
-  const double* vu = cam->GetViewUp();
-  rc.Position = glm::dvec3(pos[0], pos[1], pos[2]);
-  rc.FocalPoint = glm::dvec3(fp[0], fp[1], fp[2]);
-  rc.ViewUp = glm::dvec3(vu[0], vu[1], vu[2]);
-  rc.ViewAngle = cam->GetViewAngle();
-  const vtkShadingCore::ReferenceImage img =
-    core.Render(rc, o.Width, o.Height, static_cast<vtkShadingCore::ShadingFrequency>(o.Frequency));
-  image->SetDimensions(o.Width, o.Height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (size_t i = 0; i < img.RGB.size(); ++i)
-  {
-    px[i] = static_cast<unsigned char>(std::lround(img.RGB[i] * 255.0f));
-  }
-}
-
 void WritePNG(vtkImageData* image, const std::string& path, CapturingOutputWindow* log)
 {
   vtkNew<vtkPNGWriter> writer;
@@ -982,10 +900,10 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
   }
 
   // Which renderer: the GPU pass when a display can be opened, else the CPU reference.
-  const bool coreRenderer = o.Shadows || o.AOSamples > 0;
+  const bool cpuOnlyEffects = o.Shadows || o.AOSamples > 0;
   void* display = nullptr;
   std::string note;
-  if (!o.CPU && !coreRenderer)
+  if (!o.CPU && !cpuOnlyEffects)
   {
     display = vtkshade::OpenDisplay();
     if (!display)
@@ -993,7 +911,7 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
       note = "no X display, using the CPU reference renderer";
     }
   }
-  else if (coreRenderer && !o.CPU)
+  else if (cpuOnlyEffects && !o.CPU)
   {
     note = "shadows and AO are not yet in the GPU pass, using the CPU reference renderer";
   }
@@ -1046,16 +964,13 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
       image->DeepCopy(grab->GetOutput());
     }
   }
-  else if (coreRenderer)
-  {
-    engine = "cpu";
-    RenderCore(mesh, property, o.SpecularPower, lights, renderer, o, image);
-  }
   else
   {
     engine = "cpu";
     vtkNew<vtkShadingReferenceRenderer> reference;
     reference->SetFrequency(o.Frequency);
+    reference->SetShadows(o.Shadows);
+    reference->SetAmbientOcclusionSamples(o.AOSamples);
     log->Clear();
     if (!reference->Render(renderer, o.Width, o.Height, image) || !log->Errors.empty())
     {
