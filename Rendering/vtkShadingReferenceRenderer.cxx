@@ -30,6 +30,12 @@
 
 vtkStandardNewMacro(vtkShadingReferenceRenderer);
 
+// The VTK classes' frequency constants are the core's frequencies.
+static_assert(static_cast<int>(vtkShadingCore::ShadingFrequency::Face) == vtkBlinnPhongPass::FACE &&
+    static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex) == vtkBlinnPhongPass::VERTEX &&
+    static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment) == vtkBlinnPhongPass::FRAGMENT,
+  "frequency constants differ");
+
 namespace
 {
 using glm::dvec3;
@@ -223,7 +229,7 @@ bool vtkShadingReferenceRenderer::Render(
   scene.AODistance = this->AmbientOcclusionDistance;
   scene.Background = V3(ren->GetBackground());
 
-  const vtkShadingCore::Falloff falloff = this->Falloff == VTK_ATTENUATION
+  const vtkShadingCore::Falloff falloff = this->Falloff == vtkBlinnPhongPass::VTK_ATTENUATION
     ? vtkShadingCore::Falloff::VTKAttenuation
     : vtkShadingCore::Falloff::InverseSquare;
   for (const vtkShadingScene::SceneLight& sl : vtkShadingScene::Lights(ren, falloff))
@@ -271,10 +277,9 @@ bool vtkShadingReferenceRenderer::Render(
 void vtkShadingReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* freq[] = { "Face", "Vertex", "Fragment" };
-  os << indent << "Frequency: " << freq[this->Frequency] << "\n";
-  os << indent
-     << "Falloff: " << (this->Falloff == VTK_ATTENUATION ? "VTKAttenuation" : "InverseSquare")
+  os << indent << "Frequency: " << vtkBlinnPhongPass::GetFrequencyAsString(this->Frequency) << "\n";
+  os << indent << "Falloff: "
+     << (this->Falloff == vtkBlinnPhongPass::VTK_ATTENUATION ? "VTKAttenuation" : "InverseSquare")
      << "\n";
   os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";

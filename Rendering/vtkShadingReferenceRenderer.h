@@ -27,6 +27,7 @@
 #ifndef vtkShadingReferenceRenderer_h
 #define vtkShadingReferenceRenderer_h
 
+#include "vtkBlinnPhongPass.h" // for the frequency and falloff constants
 #include "vtkObject.h"
 #include "vtkShadingModule.h" // for export macro
 
@@ -42,30 +43,20 @@ public:
   vtkTypeMacro(vtkShadingReferenceRenderer, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum FrequencyType
-  {
-    FACE = 0,
-    VERTEX = 1,
-    FRAGMENT = 2
-  };
-  enum FalloffType
-  {
-    INVERSE_SQUARE = 0,
-    VTK_ATTENUATION = 1
-  };
-
   ///@{
-  /// Shading frequency. Default FRAGMENT.
-  vtkSetClampMacro(Frequency, int, FACE, FRAGMENT);
+  /// Shading frequency, one of vtkBlinnPhongPass's (FACE, VERTEX, FRAGMENT). Default FRAGMENT.
+  vtkSetClampMacro(Frequency, int, vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::FRAGMENT);
   vtkGetMacro(Frequency, int);
-  void SetFrequencyToFace() { this->SetFrequency(FACE); }
-  void SetFrequencyToVertex() { this->SetFrequency(VERTEX); }
-  void SetFrequencyToFragment() { this->SetFrequency(FRAGMENT); }
+  void SetFrequencyToFace() { this->SetFrequency(vtkBlinnPhongPass::FACE); }
+  void SetFrequencyToVertex() { this->SetFrequency(vtkBlinnPhongPass::VERTEX); }
+  void SetFrequencyToFragment() { this->SetFrequency(vtkBlinnPhongPass::FRAGMENT); }
   ///@}
 
   ///@{
-  /// Falloff of positional lights. Default INVERSE_SQUARE (the seed's 1/r^2).
-  vtkSetClampMacro(Falloff, int, INVERSE_SQUARE, VTK_ATTENUATION);
+  /// Falloff of positional lights, one of vtkBlinnPhongPass's (INVERSE_SQUARE, VTK_ATTENUATION).
+  /// Default INVERSE_SQUARE (the seed's 1/r^2).
+  vtkSetClampMacro(
+    Falloff, int, vtkBlinnPhongPass::INVERSE_SQUARE, vtkBlinnPhongPass::VTK_ATTENUATION);
   vtkGetMacro(Falloff, int);
   ///@}
 
@@ -113,8 +104,8 @@ protected:
   vtkShadingReferenceRenderer();
   ~vtkShadingReferenceRenderer() override;
 
-  int Frequency = FRAGMENT;
-  int Falloff = INVERSE_SQUARE;
+  int Frequency = vtkBlinnPhongPass::FRAGMENT;
+  int Falloff = vtkBlinnPhongPass::INVERSE_SQUARE;
   int NumberOfBVHBuilds = 0;
   bool Shadows = false;
   int AmbientOcclusionSamples = 0;
