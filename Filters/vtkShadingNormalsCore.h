@@ -514,10 +514,6 @@ VTKSHADING_HOT __m128 WithL1(__m128 v)
   const __m128 t = _mm_shuffle_ps(v, l, _MM_SHUFFLE(0, 0, 2, 2));
   return _mm_shuffle_ps(v, t, _MM_SHUFFLE(2, 0, 1, 0));
 }
-inline __m128 FromVec(const Vec3<float>& v)
-{
-  return WithL1(_mm_set_ps(0.0f, v.z, v.y, v.x));
-}
 /// AtanUnit on four lanes (same operations).
 VTKSHADING_HOT __m128 AtanUnit(__m128 t)
 {
@@ -577,20 +573,23 @@ VTKSHADING_HOT bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale
   }
   if (precise)
   {
+    // Slivers and extreme edge ratios (rare): the scalar code takes the same decision and its
+    // double-precision path gives the corners.
     alignas(16) float q[3][4];
     _mm_store_ps(q[0], p0);
     _mm_store_ps(q[1], p1);
     _mm_store_ps(q[2], p2);
-    const Vec3<double> d0{ q[0][0], q[0][1], q[0][2] }, d1{ q[1][0], q[1][1], q[1][2] },
-      d2{ q[2][0], q[2][1], q[2][2] };
-    Vec3<float> v[3];
-    if (!TriangleCornersPrecise<W>(Sub(d1, d0), Sub(d2, d0), Sub(d2, d1), scale, v))
+    Corner c[3];
+    if (!vtkShadingCore::TriangleCorners<W>(Vec3<float>{ q[0][0], q[0][1], q[0][2] },
+          Vec3<float>{ q[1][0], q[1][1], q[1][2] }, Vec3<float>{ q[2][0], q[2][1], q[2][2] }, scale,
+          c))
     {
       return false;
     }
-    out[0] = FromVec(v[0]);
-    out[1] = FromVec(v[1]);
-    out[2] = FromVec(v[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = _mm_set_ps(c[k].l1, c[k].z, c[k].y, c[k].x);
+    }
     return true;
   }
   switch (W)
