@@ -58,6 +58,9 @@ struct BlinnPhongLight
   double CosCone = -1.0;
   double SpotExponent = 1.0;
   glm::dvec3 SpotDirection{ 0.0, 0.0, -1.0 };
+  /// How much of the light a shadow blocks (vtkLight::ShadowAttenuation): the light's terms are
+  /// multiplied by 1 - ShadowAttenuation (1 - visibility). 0: the light casts no shadow.
+  double ShadowAttenuation = 1.0;
 };
 
 struct BlinnPhongMaterial

@@ -21,23 +21,65 @@ namespace vtkBlinnPhongGLSL
 {
 
 /// Light uniforms and the model's functions (inserted into the stage that evaluates the model).
-/// BP_MAX_LIGHTS is defined by the pass in front of this text.
+/// The pass defines in front of this text, from its per-frame plan of the scene:
+/// BP_MAX_LIGHTS, BP_NUMBER_OF_LIGHTS (the loop bound), and only for the terms the scene needs
+/// BP_SPECULAR, BP_POSITIONAL (with BP_FALLOFF_VTK for VTK's attenuation), BP_SPOT, BP_SHADOWS
+/// and BP_AO. Without them the code of that term is not in the shader at all.
 static const char* const ModelDeclarations = R"GLSL(
 // ---- vtkBlinnPhongPass: Blinn-Phong model (twin of vtkBlinnPhongCore.h) ----
-uniform int bpNumberOfLights;
-uniform int bpLightPositional[BP_MAX_LIGHTS];
-uniform vec3 bpLightPosition[BP_MAX_LIGHTS];      // VC
 uniform vec3 bpLightToLight[BP_MAX_LIGHTS];       // VC unit vector towards a directional light
 uniform vec3 bpLightDiffuseI[BP_MAX_LIGHTS];      // intensity x diffuse colour
+#ifdef BP_SPECULAR
 uniform vec3 bpLightSpecularI[BP_MAX_LIGHTS];     // intensity x specular colour
+uniform float bpSpecularPowerOverride;            // < 0: use the property's power
+#endif
+#ifdef BP_POSITIONAL
+uniform int bpLightPositional[BP_MAX_LIGHTS];
+uniform vec3 bpLightPosition[BP_MAX_LIGHTS];      // VC
+#ifdef BP_FALLOFF_VTK
 uniform vec3 bpLightAttenuation[BP_MAX_LIGHTS];   // VTK's (constant, linear, quadratic)
+#else
+uniform float bpMinDistance2;
+#endif
+#ifdef BP_SPOT
 uniform int bpLightSpot[BP_MAX_LIGHTS];
 uniform float bpLightCosCone[BP_MAX_LIGHTS];
 uniform float bpLightSpotExponent[BP_MAX_LIGHTS];
 uniform vec3 bpLightSpotDirection[BP_MAX_LIGHTS]; // VC unit vector the spot points along
-uniform int bpFalloff;                            // 0 inverse square, 1 VTK attenuation
-uniform float bpMinDistance2;
-uniform float bpSpecularPowerOverride;            // < 0: use the property's power
+#endif
+#endif
+#if defined(BP_SHADOWS) || defined(BP_AO)
+// Visibility from the ray tracer: bpVisStride values per shading point (one per light with
+// BP_SHADOWS, then the unoccluded ambient fraction with BP_AO), this prop's from bpVisOffset.
+uniform samplerBuffer bpVisibility;
+uniform int bpVisOffset; // < 0: this prop is not in the ray-traced scene (visible)
+uniform int bpVisStride;
+uniform int bpVisPrimitiveOffset; // per-triangle points: index of this draw's first triangle
+uniform ivec2 bpVisViewportOrigin; // per-pixel points: the traced viewport's origin and size
+uniform ivec2 bpVisViewportSize;
+// The visibility point of this fragment's pixel (-1 outside the traced viewport).
+int bpPixelPoint(vec4 fragCoord)
+{
+  ivec2 q = ivec2(fragCoord.xy) - bpVisViewportOrigin;
+  return (q.x < 0 || q.y < 0 || q.x >= bpVisViewportSize.x || q.y >= bpVisViewportSize.y)
+    ? -1 : q.y * bpVisViewportSize.x + q.x;
+}
+float bpVisibilityAt(int point, int k)
+{
+  return (bpVisOffset < 0 || point < 0) ? 1.0
+                                        : texelFetch(bpVisibility, bpVisOffset + point * bpVisStride + k).r;
+}
+#endif
+
+// The specular power: the actor's SPECULAR_POWER() key when it has one, else the property's.
+float bpPowerOf(float p)
+{
+#ifdef BP_SPECULAR
+  return bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride : p;
+#else
+  return 0.0;
+#endif
+}
 
 // max(0, x)^p with the defined values (p >= 0).
 float bpSpecularPower(float x, float p)
@@ -65,24 +107,18 @@ vec3 bpViewDirection(vec3 p, vec3 n)
 }
 
 // The light sums at point p (unit normal n, unit view direction v): D = sum I_d atten max(0,n.l)
-// and S = sum I_s atten max(0,n.h)^power, so that L = ka Ia + kd D + ks S.
-void bpLightSums(vec3 p, vec3 n, vec3 v, float power, out vec3 D, out vec3 S)
+// and S = sum I_s atten max(0,n.h)^power, so that L = ka Ia + kd D + ks S. `visPoint` is the
+// shading point's index in the visibility buffer (shadows).
+void bpLightSums(vec3 p, vec3 n, vec3 v, float power, int visPoint, out vec3 D, out vec3 S)
 {
   D = vec3(0.0);
   S = vec3(0.0);
-  for (int i = 0; i < BP_MAX_LIGHTS; ++i)
+  for (int i = 0; i < BP_NUMBER_OF_LIGHTS; ++i)
   {
-    if (i >= bpNumberOfLights)
-    {
-      break;
-    }
-    vec3 l;
+    vec3 l = bpLightToLight[i];
     float atten = 1.0;
-    if (bpLightPositional[i] == 0)
-    {
-      l = bpLightToLight[i];
-    }
-    else
+#ifdef BP_POSITIONAL
+    if (bpLightPositional[i] != 0)
     {
       vec3 d = bpLightPosition[i] - p;
       float r2 = dot(d, d);
@@ -92,16 +128,14 @@ void bpLightSums(vec3 p, vec3 n, vec3 v, float power, out vec3 D, out vec3 S)
       }
       float r = sqrt(r2);
       l = d / r;
-      if (bpFalloff == 0)
-      {
-        atten = 1.0 / max(r2, bpMinDistance2);
-      }
-      else
-      {
-        float den = bpLightAttenuation[i].x + bpLightAttenuation[i].y * r +
-          bpLightAttenuation[i].z * r2;
-        atten = den > 0.0 ? 1.0 / den : 0.0;
-      }
+#ifdef BP_FALLOFF_VTK
+      float den = bpLightAttenuation[i].x + bpLightAttenuation[i].y * r +
+        bpLightAttenuation[i].z * r2;
+      atten = den > 0.0 ? 1.0 / den : 0.0;
+#else
+      atten = 1.0 / max(r2, bpMinDistance2);
+#endif
+#ifdef BP_SPOT
       if (bpLightSpot[i] != 0)
       {
         float c = dot(-l, bpLightSpotDirection[i]);
@@ -111,14 +145,20 @@ void bpLightSums(vec3 p, vec3 n, vec3 v, float power, out vec3 D, out vec3 S)
         }
         atten *= bpSpecularPower(c, bpLightSpotExponent[i]);
       }
+#endif
       atten = min(atten, 1.0e30); // keeps 0 * atten finite
     }
+#endif
     float nl = dot(n, l);
     if (!(nl > 0.0))
     {
       continue; // behind the surface: no diffuse, no highlight
     }
+#ifdef BP_SHADOWS
+    atten *= bpVisibilityAt(visPoint, i);
+#endif
     D += bpLightDiffuseI[i] * (atten * nl);
+#ifdef BP_SPECULAR
     vec3 hv = l + v;
     float hh = dot(hv, hv);
     if (hh > 1.0e-12)
@@ -126,9 +166,20 @@ void bpLightSums(vec3 p, vec3 n, vec3 v, float power, out vec3 D, out vec3 S)
       float nh = dot(n, hv) * inversesqrt(hh);
       S += bpLightSpecularI[i] * (atten * bpSpecularPower(nh, power));
     }
+#endif
   }
   D = min(D, vec3(1.0e30));
   S = min(S, vec3(1.0e30));
+}
+
+// The unoccluded ambient fraction at a shading point (1 without BP_AO).
+float bpAmbientVisibility(int visPoint)
+{
+#ifdef BP_AO
+  return bpVisibilityAt(visPoint, bpVisStride - 1);
+#else
+  return 1.0;
+#endif
 }
 )GLSL";
 
@@ -159,21 +210,6 @@ static const char* const FragmentFaceNormal = R"GLSL(
     {
       bpFaceNormalVC = -bpFaceNormalVC;
     }
-  }
-)GLSL";
-
-/// Fragment frequency: the model per fragment (replaces //VTK::Light::Impl).
-static const char* const FragmentPhong = R"GLSL(
-  {
-    // vtkBlinnPhongPass: Blinn-Phong per fragment
-    vec3 bpP = vertexVC.xyz;
-    vec3 bpV = bpViewDirection(bpP, normalVCVSOutput);
-    float bpPower = bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride : specularPower;
-    vec3 bpD;
-    vec3 bpS;
-    bpLightSums(bpP, normalVCVSOutput, bpV, bpPower, bpD, bpS);
-    gl_FragData[0] = vec4(bpClamp01(ambientColor * bpAmbientLight + diffuseColor * bpD +
-      specularColor * bpS), opacity);
   }
 )GLSL";
 

@@ -2,25 +2,38 @@
 #include "vtkBlinnPhongPass.h"
 
 #include "vtkBlinnPhongGLSL.h"
+#include "vtkShadingReference.h"
 #include "vtkShadingSceneLights.h"
 
 #include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkCamera.h"
+#include "vtkCompositePolyDataMapper2.h"
 #include "vtkInformation.h"
 #include "vtkInformationDoubleKey.h"
+#include "vtkLight.h"
 #include "vtkLightingMapPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
 #include "vtkTransform.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -54,6 +67,10 @@ public:
     vtkOpenGLVertexBufferObjectGroup* vbos = m->*(&MapperAccess::VBOs);
     return vbos ? vbos->GetNumberOfComponents(attribute) : 0;
   }
+  static bool IsStrips(vtkOpenGLPolyDataMapper* m, vtkOpenGLVertexArrayObject* vao)
+  {
+    return vao && (m->*(&MapperAccess::Primitives))[PrimitiveTriStrips].VAO == vao;
+  }
   static bool DrawingVerticesOrSelection(vtkOpenGLPolyDataMapper* m)
   {
     return m->*(&MapperAccess::DrawingVertices) || m->*(&MapperAccess::DrawingSelection) ||
@@ -81,13 +98,133 @@ struct BuildConfig
   bool PointScalars = false;
   bool BackfacePower = false; // the FS declares specularPowerUniformBF
   bool EdgesGS = false;
+  std::string Variant; // the scene plan's shader variant (GetShaderVariantKey)
   std::string Key() const
   {
     std::ostringstream k;
     k << this->Frequency << this->Triangles << this->PointNormals << this->PointScalars
-      << this->BackfacePower << this->EdgesGS;
+      << this->BackfacePower << this->EdgesGS << this->Variant;
     return k.str();
   }
+};
+
+// What the scene needs this frame (derived from the scene itself): which terms and effects the
+// shaders compile in, and whether any ray is cast.
+struct ScenePlan
+{
+  int Lights = 0;
+  bool Ambient = false;  // Ia != 0 and some lit prop has ka > 0
+  bool Specular = false; // some lit prop has ks > 0 and some light a specular colour
+  bool Positional = false;
+  bool Spot = false;
+  bool VTKFalloff = false;
+  bool Shadows = false; // vtkRenderer::UseShadows, a light with ShadowAttenuation > 0, geometry
+  bool AO = false;      // AmbientOcclusionSamples > 0 and an ambient term
+  std::string Key(int frequency) const
+  {
+    std::ostringstream k;
+    k << vtkBlinnPhongPass::GetFrequencyAsString(frequency) << " lights=" << this->Lights;
+    if (this->Ambient)
+    {
+      k << " ambient";
+    }
+    if (this->Lights > 0)
+    {
+      k << " diffuse";
+    }
+    if (this->Specular)
+    {
+      k << " specular";
+    }
+    if (this->Positional)
+    {
+      k << (this->VTKFalloff ? " falloff=vtk" : " falloff=1/r^2");
+    }
+    if (this->Spot)
+    {
+      k << " spot";
+    }
+    if (this->Shadows)
+    {
+      k << " shadows";
+    }
+    if (this->AO)
+    {
+      k << " ao";
+    }
+    return k.str();
+  }
+  std::string Defines() const
+  {
+    std::ostringstream d;
+    d << "#define BP_MAX_LIGHTS " << vtkBlinnPhongPass::MaximumNumberOfLights << "\n"
+      << "#define BP_NUMBER_OF_LIGHTS " << this->Lights << "\n";
+    if (this->Specular)
+    {
+      d << "#define BP_SPECULAR\n";
+    }
+    if (this->Positional)
+    {
+      d << "#define BP_POSITIONAL\n";
+      if (this->VTKFalloff)
+      {
+        d << "#define BP_FALLOFF_VTK\n";
+      }
+      if (this->Spot)
+      {
+        d << "#define BP_SPOT\n";
+      }
+    }
+    if (this->Shadows)
+    {
+      d << "#define BP_SHADOWS\n";
+    }
+    if (this->AO)
+    {
+      d << "#define BP_AO\n";
+    }
+    return d.str();
+  }
+  bool Rays() const { return this->Shadows || this->AO; }
+};
+
+// The displayed colour from the terms the plan keeps (others are not in the source at all).
+std::string Radiance(const ScenePlan& plan, const std::string& ambientVisibility,
+  const std::string& diffuse, const std::string& specular)
+{
+  std::vector<std::string> terms;
+  if (plan.Ambient)
+  {
+    terms.push_back(
+      "ambientColor * bpAmbientLight" + (plan.AO ? " * " + ambientVisibility : std::string()));
+  }
+  if (plan.Lights > 0)
+  {
+    terms.push_back(diffuse);
+  }
+  if (plan.Specular)
+  {
+    terms.push_back(specular);
+  }
+  if (terms.empty())
+  {
+    return "vec3(0.0)";
+  }
+  std::string sum = "bpClamp01(" + terms[0];
+  for (size_t i = 1; i < terms.size(); ++i)
+  {
+    sum += " + " + terms[i];
+  }
+  return sum + ")";
+}
+
+// How a prop's shading points are laid out in the visibility buffer.
+enum class VisibilityLayout
+{
+  None,     // not in the ray-traced scene: visible
+  Triangle, // one point per triangle (Face; Vertex without point normals)
+  Vertex,   // two points per vertex, front (n) and back (-n)
+  Pixel     // one point per pixel of the renderer's viewport
 };
 
 struct Sources
@@ -153,6 +290,7 @@ struct vtkBlinnPhongPass::Internals
   float Ambient[3] = { 1.f, 1.f, 1.f };
   vtkRenderer* Renderer = nullptr;
   bool WarnedTooManyLights = false;
+  std::vector<vtkShadingScene::SceneLight> SceneLights; // world coordinates, all of them
 
   // Memoized rewrites: key (variant + incoming sources) -> rewritten sources.
   std::unordered_map<std::string, Sources> PreCache;
@@ -162,6 +300,42 @@ struct vtkBlinnPhongPass::Internals
   BuildConfig Config;
 
   static constexpr size_t MaxCacheEntries = 256;
+
+  // The plan of the current frame and the shader variant it selects.
+  ScenePlan Plan;
+  std::string VariantKey;
+
+  // Ray tracing (only when the plan asks): the Embree scene of the lit surfaces and what it was
+  // built from (rebuilt when an actor, its data's MTime, its matrix or its visibility changes).
+  std::unique_ptr<vtkShadingCore::ReferenceRenderer> Tracer;
+  struct BuiltMesh
+  {
+    vtkActor* Actor;
+    vtkPolyData* Data;
+    vtkMTimeType DataTime;
+    double Matrix[16];
+    bool operator==(const BuiltMesh& o) const
+    {
+      return this->Actor == o.Actor && this->Data == o.Data && this->DataTime == o.DataTime &&
+        std::equal(this->Matrix, this->Matrix + 16, o.Matrix);
+    }
+  };
+  std::vector<BuiltMesh> Built;
+  std::vector<vtkShadingScene::SceneMesh> Traced;
+  struct PropVisibility
+  {
+    VisibilityLayout Layout = VisibilityLayout::None;
+    int Offset = 0;      // first value (floats) of the prop in the buffer
+    int StripOffset = 0; // triangle index of the first strip triangle (Triangle layout)
+  };
+  std::unordered_map<vtkProp*, PropVisibility> Visibility;
+  std::vector<float> Values;
+  int Stride = 0;
+  int Viewport[4] = { 0, 0, 0, 0 }; // x, y, width, height of the traced pixels
+  vtkSmartPointer<vtkOpenGLBufferObject> Buffer;
+  vtkSmartPointer<vtkTextureObject> Texture;
+  bool TextureActive = false;
+  bool WarnedComposite = false;
 };
 
 //------------------------------------------------------------------------------
@@ -188,6 +362,11 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Falloff: " << this->GetFalloffAsString() << "\n";
   os << indent << "MinimumDistance: " << this->MinimumDistance << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
+  os << indent << "AmbientOcclusionSamples: " << this->AmbientOcclusionSamples << "\n";
+  os << indent << "AmbientOcclusionDistance: " << this->AmbientOcclusionDistance << "\n";
+  os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
+  os << indent << "NumberOfRaysLastFrame: " << this->NumberOfRaysLastFrame << "\n";
+  os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }
 
@@ -267,6 +446,36 @@ void vtkBlinnPhongPass::SetMinimumDistance(double d)
 }
 
 //------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetAmbientOcclusionSamples(int n)
+{
+  if (n < 0)
+  {
+    vtkErrorMacro("AmbientOcclusionSamples must be >= 0, got " << n << ".");
+    return;
+  }
+  if (n != this->AmbientOcclusionSamples)
+  {
+    this->AmbientOcclusionSamples = n;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetAmbientOcclusionDistance(double d)
+{
+  if (!IsFinite(d))
+  {
+    vtkErrorMacro("AmbientOcclusionDistance must be finite, got " << d << ".");
+    return;
+  }
+  if (d != this->AmbientOcclusionDistance)
+  {
+    this->AmbientOcclusionDistance = d;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkBlinnPhongPass::SetActorSpecularPower(vtkActor* actor, double p)
 {
   if (!actor)
@@ -312,6 +521,15 @@ vtkMTimeType vtkBlinnPhongPass::GetShaderStageMTime()
 //------------------------------------------------------------------------------
 void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
 {
+  Internals& in = *this->Internal;
+  if (in.Texture)
+  {
+    in.Texture->ReleaseGraphicsResources(w);
+  }
+  if (in.Buffer)
+  {
+    in.Buffer->ReleaseGraphicsResources();
+  }
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -362,8 +580,8 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   // The renderer's lights as the model sees them (shared with the CPU reference renderer), in
   // world coordinates; the uniforms take them in view coordinates. Falloff is a uniform.
   in.NumberOfLights = 0;
-  for (const vtkShadingScene::SceneLight& sl :
-    vtkShadingScene::Lights(ren, vtkShadingCore::Falloff::InverseSquare))
+  in.SceneLights = vtkShadingScene::Lights(ren, vtkShadingCore::Falloff::InverseSquare);
+  for (const vtkShadingScene::SceneLight& sl : in.SceneLights)
   {
     if (in.NumberOfLights == MaximumNumberOfLights)
     {
@@ -403,11 +621,358 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
     in.SpotExponent[i] = static_cast<float>(light.SpotExponent);
   }
 
+  this->PlanFrame(ren);
+  this->NumberOfRaysLastFrame = 0;
+  this->NumberOfPrimaryRaysLastFrame = 0;
+  this->NumberOfShadowRaysLastFrame = 0;
+  this->NumberOfAmbientOcclusionRaysLastFrame = 0;
+  this->NumberOfSkippedRaysLastFrame = 0;
+  this->LastBVHBuildTime = 0.0;
+  this->LastRayTime = 0.0;
+  in.Visibility.clear();
+  if (in.Plan.Rays())
+  {
+    this->TraceVisibility(ren);
+  }
+
   this->PreRender(s);
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   this->PostRender(s);
+  if (in.TextureActive)
+  {
+    in.Texture->Deactivate();
+    in.TextureActive = false;
+  }
   in.Renderer = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::PlanFrame(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  const std::vector<vtkShadingScene::SceneLight>& lights = in.SceneLights;
+  ScenePlan plan;
+  plan.Lights = in.NumberOfLights;
+  bool specularLight = false, shadowLight = false;
+  for (int i = 0; i < in.NumberOfLights; ++i)
+  {
+    const vtkShadingCore::BlinnPhongLight& l = lights[i].Light;
+    plan.Positional = plan.Positional || l.Positional;
+    plan.Spot = plan.Spot || l.Spot;
+    specularLight = specularLight || l.SpecularI != glm::dvec3(0.0);
+    shadowLight = shadowLight || l.ShadowAttenuation > 0.0;
+  }
+  plan.VTKFalloff = plan.Positional && this->Falloff == VTK_ATTENUATION;
+  const double* ia = ren->GetAmbient();
+  const bool sceneAmbient = ia[0] != 0.0 || ia[1] != 0.0 || ia[2] != 0.0;
+  bool anySurface = false;
+  vtkActorCollection* actors = ren->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    if (!a->GetVisibility())
+    {
+      continue;
+    }
+    for (vtkProperty* p : { a->GetProperty(), a->GetBackfaceProperty() })
+    {
+      if (!p || !p->GetLighting())
+      {
+        continue;
+      }
+      anySurface = true;
+      const double* sc = p->GetSpecularColor();
+      plan.Ambient = plan.Ambient || (sceneAmbient && p->GetAmbient() > 0.0);
+      plan.Specular = plan.Specular ||
+        (specularLight && p->GetSpecular() > 0.0 && (sc[0] > 0.0 || sc[1] > 0.0 || sc[2] > 0.0));
+    }
+  }
+  plan.Shadows = ren->GetUseShadows() && shadowLight && anySurface;
+  plan.AO = this->AmbientOcclusionSamples > 0 && plan.Ambient;
+  in.Plan = plan;
+  const std::string key = plan.Key(this->Frequency);
+  if (key != in.VariantKey)
+  {
+    in.VariantKey = key;
+    this->ShaderStageTime.Modified(); // the mappers rebuild (VTK's cache keeps old programs)
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBlinnPhongPass::GetShaderVariantKey()
+{
+  return this->Internal->VariantKey.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  const std::vector<vtkShadingScene::SceneLight>& lights = in.SceneLights;
+  using Clock = std::chrono::steady_clock;
+
+  // The scene, rebuilt only when the traced geometry changed.
+  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren, nullptr);
+  std::vector<Internals::BuiltMesh> built;
+  for (const vtkShadingScene::SceneMesh& m : sources)
+  {
+    Internals::BuiltMesh b;
+    b.Actor = m.Actor;
+    b.Data = m.Data;
+    b.DataTime = m.Data->GetMTime();
+    std::copy(m.Matrix, m.Matrix + 16, b.Matrix);
+    built.push_back(b);
+  }
+  vtkShadingCore::ReferenceScene lighting;
+  for (int i = 0; i < in.NumberOfLights; ++i)
+  {
+    lighting.Lights.push_back(lights[i].Light);
+    lighting.Lights.back().Mode = this->Falloff == VTK_ATTENUATION
+      ? vtkShadingCore::Falloff::VTKAttenuation
+      : vtkShadingCore::Falloff::InverseSquare;
+  }
+  lighting.Ambient = glm::dvec3(in.Ambient[0], in.Ambient[1], in.Ambient[2]);
+  lighting.Terms.Ambient = in.Plan.Ambient;
+  lighting.MinDistance = this->MinimumDistance;
+  lighting.Shadows = in.Plan.Shadows;
+  lighting.AOSamples = in.Plan.AO ? this->AmbientOcclusionSamples : 0;
+  lighting.AODistance = this->AmbientOcclusionDistance;
+  if (!in.Tracer || built != in.Built)
+  {
+    const auto t0 = Clock::now();
+    vtkShadingCore::ReferenceScene scene = lighting;
+    in.Traced = vtkShadingScene::Meshes(ren, &scene.Meshes);
+    if (!in.Tracer)
+    {
+      in.Tracer.reset(new vtkShadingCore::ReferenceRenderer);
+    }
+    try
+    {
+      in.Tracer->SetScene(scene);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "Shadows and ambient occlusion are off: " << e.what());
+      in.Tracer.reset();
+      in.Built.clear();
+      return;
+    }
+    in.Built = built;
+    ++this->NumberOfBVHBuilds;
+    this->LastBVHBuildTime = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  else
+  {
+    in.Tracer->SetLighting(lighting);
+  }
+  const vtkShadingCore::ReferenceRenderer& tracer = *in.Tracer;
+  const int stride = tracer.GetVisibilityStride();
+  in.Stride = stride;
+  if (stride == 0 || in.Traced.empty())
+  {
+    return;
+  }
+
+  const auto t0 = Clock::now();
+  vtkCamera* cam = ren->GetActiveCamera();
+  const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
+  std::atomic<long long> primary(0), shadow(0), ao(0), skipped(0);
+  auto addCounts = [&](const vtkShadingCore::ReferenceRenderer::RayCounts& c)
+  {
+    primary += c.Primary;
+    shadow += c.Shadow;
+    ao += c.AO;
+    skipped += c.Skipped;
+  };
+
+  // Shading points of every mesh at the frequency, laid out per prop.
+  std::vector<Internals::PropVisibility> layouts(in.Traced.size());
+  size_t values = 0;
+  if (this->Frequency == FRAGMENT)
+  {
+    int w = 0, h = 0, x0 = 0, y0 = 0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+    in.Viewport[0] = x0;
+    in.Viewport[1] = y0;
+    in.Viewport[2] = std::max(0, w);
+    in.Viewport[3] = std::max(0, h);
+    for (auto& l : layouts)
+    {
+      l.Layout = VisibilityLayout::Pixel;
+    }
+    values = static_cast<size_t>(in.Viewport[2]) * in.Viewport[3] * stride;
+  }
+  else
+  {
+    for (size_t k = 0; k < in.Traced.size(); ++k)
+    {
+      vtkPolyData* pd = in.Traced[k].Data;
+      const bool normals = pd->GetPointData()->GetNormals() != nullptr;
+      layouts[k].Layout = this->Frequency == VERTEX && normals ? VisibilityLayout::Vertex
+                                                               : VisibilityLayout::Triangle;
+      layouts[k].Offset = static_cast<int>(values);
+      layouts[k].StripOffset = static_cast<int>(in.Traced[k].PolygonTriangles);
+      const int32_t tris = (k + 1 < in.Traced.size() ? tracer.GetFirstTriangle(int32_t(k + 1))
+                                                     : tracer.GetNumberOfTriangles()) -
+        tracer.GetFirstTriangle(int32_t(k));
+      values += static_cast<size_t>(stride) *
+        (layouts[k].Layout == VisibilityLayout::Vertex ? 2 * size_t(pd->GetNumberOfPoints())
+                                                       : size_t(tris));
+    }
+  }
+  if (values > static_cast<size_t>(std::numeric_limits<int>::max()))
+  {
+    vtkErrorMacro(<< "The visibility buffer would need " << values
+                  << " values; shadows and ambient occlusion are off this frame.");
+    return;
+  }
+  in.Values.assign(std::max<size_t>(values, 1), 1.0f);
+  float* out = in.Values.data();
+
+  if (this->Frequency == FRAGMENT)
+  {
+    // Primary rays through the pixel centres of the viewport (the inverse of the camera's
+    // composite projection, so perspective, parallel and off-axis cameras all work).
+    const int w = in.Viewport[2], h = in.Viewport[3];
+    vtkNew<vtkMatrix4x4> inv;
+    inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
+      h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
+    inv->Invert();
+    const bool parallel = cam->GetParallelProjection() != 0;
+    vtkSMPTools::For(0, h,
+      [&](vtkIdType j0, vtkIdType j1)
+      {
+        vtkShadingCore::ReferenceRenderer::RayCounts c;
+        for (vtkIdType j = j0; j < j1; ++j)
+        {
+          for (int i = 0; i < w; ++i)
+          {
+            const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
+            double pn[4] = { x, y, -1.0, 1.0 }, pf[4] = { x, y, 1.0, 1.0 }, a[4], b[4];
+            inv->MultiplyPoint(pn, a);
+            inv->MultiplyPoint(pf, b);
+            const glm::dvec3 na = glm::dvec3(a[0], a[1], a[2]) / a[3];
+            const glm::dvec3 fb = glm::dvec3(b[0], b[1], b[2]) / b[3];
+            const glm::dvec3 org = parallel ? na : eye;
+            const glm::dvec3 d = fb - na;
+            const double len = glm::length(d);
+            if (!(len > 0.0) || !std::isfinite(len))
+            {
+              ++c.Skipped;
+              continue;
+            }
+            const size_t pix = static_cast<size_t>(j) * w + i;
+            vtkShadingCore::ReferenceRenderer::ShadePoint sp;
+            if (tracer.FragmentShadePoint(org, d / len,
+                  static_cast<uint64_t>(pix) | (uint64_t(1) << 63), org, sp, nullptr, c))
+            {
+              tracer.ComputeVisibility(sp, out + pix * stride, c);
+            }
+          }
+        }
+        addCounts(c);
+      });
+  }
+  else
+  {
+    for (size_t k = 0; k < in.Traced.size(); ++k)
+    {
+      const int32_t mesh = static_cast<int32_t>(k);
+      const int32_t first = tracer.GetFirstTriangle(mesh);
+      const int32_t last = k + 1 < in.Traced.size() ? tracer.GetFirstTriangle(mesh + 1)
+                                                    : tracer.GetNumberOfTriangles();
+      float* base = out + layouts[k].Offset;
+      if (layouts[k].Layout == VisibilityLayout::Triangle)
+      {
+        vtkSMPTools::For(first, last,
+          [&](vtkIdType t0, vtkIdType t1)
+          {
+            vtkShadingCore::ReferenceRenderer::RayCounts c;
+            for (vtkIdType t = t0; t < t1; ++t)
+            {
+              tracer.ComputeVisibility(tracer.FaceShadePoint(static_cast<int32_t>(t), eye),
+                base + (t - first) * stride, c);
+            }
+            addCounts(c);
+          });
+      }
+      else
+      {
+        // Only the sides the triangles facing the eye (or away from it) need: a vertex shared
+        // by front- and back-facing triangles gets both, most get one.
+        const vtkIdType npts = in.Traced[k].Data->GetNumberOfPoints();
+        std::vector<unsigned char> sides(static_cast<size_t>(npts), 0);
+        std::vector<glm::dvec3> fallback(static_cast<size_t>(npts), glm::dvec3(0.0, 0.0, 1.0));
+        for (int32_t t = first; t < last; ++t)
+        {
+          const vtkShadingCore::ReferenceRenderer::ShadePoint f = tracer.FaceShadePoint(t, eye);
+          const bool back = glm::dot(f.N, f.Ng) < 0.0;
+          for (uint32_t v : tracer.TriangleVertices(t))
+          {
+            if (sides[v] == 0)
+            {
+              fallback[v] = f.Ng;
+            }
+            sides[v] |= back ? 2 : 1;
+          }
+        }
+        vtkSMPTools::For(0, npts,
+          [&](vtkIdType v0, vtkIdType v1)
+          {
+            vtkShadingCore::ReferenceRenderer::RayCounts c;
+            for (vtkIdType v = v0; v < v1; ++v)
+            {
+              for (int side = 0; side < 2; ++side)
+              {
+                if (sides[v] & (1 << side))
+                {
+                  tracer.ComputeVisibility(
+                    tracer.VertexShadePoint(mesh, static_cast<uint32_t>(v), side == 1, fallback[v]),
+                    base + (2 * v + side) * stride, c);
+                }
+              }
+            }
+            addCounts(c);
+          });
+      }
+    }
+  }
+  this->NumberOfPrimaryRaysLastFrame = primary;
+  this->NumberOfShadowRaysLastFrame = shadow;
+  this->NumberOfAmbientOcclusionRaysLastFrame = ao;
+  this->NumberOfSkippedRaysLastFrame = skipped;
+  this->NumberOfRaysLastFrame = primary + shadow + ao;
+  this->LastRayTime = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  // Upload as a float buffer texture that every rewritten stage can texelFetch.
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win)
+  {
+    return;
+  }
+  if (!in.Buffer)
+  {
+    in.Buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    in.Buffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
+    in.Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  in.Texture->SetContext(win);
+  if (!in.Buffer->Upload(in.Values, vtkOpenGLBufferObject::TextureBuffer) ||
+    !in.Texture->CreateTextureBuffer(
+      static_cast<unsigned int>(in.Values.size()), 1, VTK_FLOAT, in.Buffer))
+  {
+    vtkErrorMacro(<< "Could not upload the visibility buffer (" << in.Values.size()
+                  << " values); shadows and ambient occlusion are off this frame.");
+    return;
+  }
+  in.Texture->Activate();
+  in.TextureActive = true;
+  for (size_t k = 0; k < in.Traced.size(); ++k)
+  {
+    in.Visibility[in.Traced[k].Actor] = layouts[k];
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -450,6 +1015,7 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
   cfg.BackfacePower = actor->GetBackfaceProperty() != nullptr && !cfg.PointScalars;
   cfg.EdgesGS = gs.find("edgeEqn") != std::string::npos;
   cfg.Frequency = this->Frequency;
+  cfg.Variant = in.VariantKey;
   if (!cfg.Triangles || (!gs.empty() && !cfg.EdgesGS))
   {
     cfg.Frequency = FRAGMENT; // points, lines, custom geometry shaders: per fragment
@@ -468,9 +1034,9 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
   }
   in.PendingMiss = true;
 
-  std::ostringstream maxLights;
-  maxLights << "#define BP_MAX_LIGHTS " << MaximumNumberOfLights << "\n";
-  const std::string model = maxLights.str() + vtkBlinnPhongGLSL::ModelDeclarations;
+  const ScenePlan& plan = in.Plan;
+  const bool rays = plan.Rays();
+  const std::string model = plan.Defines() + vtkBlinnPhongGLSL::ModelDeclarations;
 
   // Fragment shader: declarations, and the lighting replaced before the mapper writes its own.
   Replace(fs, "//VTK::Light::Dec",
@@ -485,7 +1051,22 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
       Replace(fs, "//VTK::UniformFlow::Impl",
         std::string(vtkBlinnPhongGLSL::FragmentFaceNormal) + "//VTK::UniformFlow::Impl");
     }
-    Replace(fs, "//VTK::Light::Impl", vtkBlinnPhongGLSL::FragmentPhong);
+    Replace(fs, "//VTK::Light::Impl",
+      std::string("  {\n"
+                  "    // vtkBlinnPhongPass: Blinn-Phong per fragment\n"
+                  "    vec3 bpP = vertexVC.xyz;\n"
+                  "    vec3 bpV = bpViewDirection(bpP, normalVCVSOutput);\n"
+                  "    float bpPower = bpPowerOf(specularPower);\n") +
+        (rays ? "    int bpVisPoint = bpPixelPoint(gl_FragCoord);\n"
+              : "    int bpVisPoint = 0;\n") +
+        "    vec3 bpD;\n"
+        "    vec3 bpS;\n"
+        "    bpLightSums(bpP, normalVCVSOutput, bpV, bpPower, bpVisPoint, bpD, bpS);\n"
+        "    gl_FragData[0] = vec4(" +
+        Radiance(
+          plan, "bpAmbientVisibility(bpVisPoint)", "diffuseColor * bpD", "specularColor * bpS") +
+        ", opacity);\n"
+        "  }\n");
   }
   else if (!usesGS)
   {
@@ -501,10 +1082,18 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
       dec += "uniform float diffuseIntensity;\n";
     }
     dec += model;
-    dec += "out vec3 bpDiffuseFrontVSOutput;\n"
-           "out vec3 bpSpecularFrontVSOutput;\n"
-           "out vec3 bpDiffuseBackVSOutput;\n"
-           "out vec3 bpSpecularBackVSOutput;\n";
+    // Varyings: diffuse and specular sums (and with AO the ambient visibility) of both sides.
+    std::vector<std::pair<std::string, std::string>> vary = { { "vec3", "bpDiffuseFront" },
+      { "vec3", "bpSpecularFront" }, { "vec3", "bpDiffuseBack" }, { "vec3", "bpSpecularBack" } };
+    if (plan.AO)
+    {
+      vary.push_back({ "float", "bpAmbientVisFront" });
+      vary.push_back({ "float", "bpAmbientVisBack" });
+    }
+    for (const auto& v : vary)
+    {
+      dec += "out " + v.first + " " + v.second + "VSOutput;\n";
+    }
     std::string impl =
       "  {\n"
       "    // vtkBlinnPhongPass: Blinn-Phong per vertex\n"
@@ -513,61 +1102,63 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
       "    float bpL2 = dot(bpN, bpN);\n"
       "    vec3 bpV = bpViewDirection(bpP, vec3(0.0, 0.0, 1.0));\n"
       "    bpN = (bpL2 > 1.0e-20 && bpL2 < 1.0e30) ? bpN * inversesqrt(bpL2) : bpV;\n"
-      "    float bpPowerF = bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride :"
-      " specularPowerUniform;\n";
-    impl += cfg.BackfacePower
-      ? "    float bpPowerB = bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride :"
-        " specularPowerUniformBF;\n"
-      : "    float bpPowerB = bpPowerF;\n";
+      "    float bpPowerF = bpPowerOf(specularPowerUniform);\n";
+    impl += cfg.BackfacePower ? "    float bpPowerB = bpPowerOf(specularPowerUniformBF);\n"
+                              : "    float bpPowerB = bpPowerF;\n";
+    // Visibility points: two per vertex, front (n) then back (-n).
+    impl += rays ? "    int bpVisFront = 2 * gl_VertexID;\n" : "    int bpVisFront = 0;\n";
     const std::string kd = cfg.PointScalars ? " * (diffuseIntensity * scalarColor.rgb)" : "";
     impl += "    vec3 bpD;\n"
             "    vec3 bpS;\n"
-            "    bpLightSums(bpP, bpN, bpV, bpPowerF, bpD, bpS);\n"
+            "    bpLightSums(bpP, bpN, bpV, bpPowerF, bpVisFront, bpD, bpS);\n"
             "    bpDiffuseFrontVSOutput = bpD" +
       kd +
       ";\n"
       "    bpSpecularFrontVSOutput = bpS;\n"
-      "    bpLightSums(bpP, -bpN, bpV, bpPowerB, bpD, bpS);\n"
+      "    bpLightSums(bpP, -bpN, bpV, bpPowerB, bpVisFront + 1, bpD, bpS);\n"
       "    bpDiffuseBackVSOutput = bpD" +
       kd +
       ";\n"
-      "    bpSpecularBackVSOutput = bpS;\n"
-      "  }\n";
+      "    bpSpecularBackVSOutput = bpS;\n";
+    if (plan.AO)
+    {
+      impl += "    bpAmbientVisFrontVSOutput = bpAmbientVisibility(bpVisFront);\n"
+              "    bpAmbientVisBackVSOutput = bpAmbientVisibility(bpVisFront + 1);\n";
+    }
+    impl += "  }\n";
     Replace(vs, "//VTK::Light::Dec", dec + "//VTK::Light::Dec");
     Replace(vs, "//VTK::Light::Impl", impl + "//VTK::Light::Impl");
 
     if (cfg.EdgesGS)
     {
-      Replace(gs, "//VTK::Edges::Dec",
-        "in vec3 bpDiffuseFrontVSOutput[];\n"
-        "in vec3 bpSpecularFrontVSOutput[];\n"
-        "in vec3 bpDiffuseBackVSOutput[];\n"
-        "in vec3 bpSpecularBackVSOutput[];\n"
-        "out vec3 bpDiffuseFrontGSOutput;\n"
-        "out vec3 bpSpecularFrontGSOutput;\n"
-        "out vec3 bpDiffuseBackGSOutput;\n"
-        "out vec3 bpSpecularBackGSOutput;\n"
-        "//VTK::Edges::Dec");
-      Replace(gs, "//VTK::Light::Impl",
-        "bpDiffuseFrontGSOutput = bpDiffuseFrontVSOutput[i];\n"
-        "    bpSpecularFrontGSOutput = bpSpecularFrontVSOutput[i];\n"
-        "    bpDiffuseBackGSOutput = bpDiffuseBackVSOutput[i];\n"
-        "    bpSpecularBackGSOutput = bpSpecularBackVSOutput[i];\n"
-        "    //VTK::Light::Impl");
+      std::string gdec, gimpl;
+      for (const auto& v : vary)
+      {
+        gdec += "in " + v.first + " " + v.second + "VSOutput[];\n";
+        gdec += "out " + v.first + " " + v.second + "GSOutput;\n";
+        gimpl += v.second + "GSOutput = " + v.second + "VSOutput[i];\n    ";
+      }
+      Replace(gs, "//VTK::Edges::Dec", gdec + "//VTK::Edges::Dec");
+      Replace(gs, "//VTK::Light::Impl", gimpl + "//VTK::Light::Impl");
     }
 
-    Replace(fs, "//VTK::Light::Dec",
-      "in vec3 bpDiffuseFrontVSOutput;\n"
-      "in vec3 bpSpecularFrontVSOutput;\n"
-      "in vec3 bpDiffuseBackVSOutput;\n"
-      "in vec3 bpSpecularBackVSOutput;\n"
-      "//VTK::Light::Dec");
+    std::string fdec;
+    for (const auto& v : vary)
+    {
+      fdec += "in " + v.first + " " + v.second + "VSOutput;\n";
+    }
+    Replace(fs, "//VTK::Light::Dec", fdec + "//VTK::Light::Dec");
     std::string fimpl = "  {\n"
                         "    // vtkBlinnPhongPass: Gouraud\n"
                         "    vec3 bpD = gl_FrontFacing ? bpDiffuseFrontVSOutput :"
                         " bpDiffuseBackVSOutput;\n"
                         "    vec3 bpS = gl_FrontFacing ? bpSpecularFrontVSOutput :"
                         " bpSpecularBackVSOutput;\n";
+    if (plan.AO)
+    {
+      fimpl += "    float bpAV = gl_FrontFacing ? bpAmbientVisFrontVSOutput :"
+               " bpAmbientVisBackVSOutput;\n";
+    }
     if (cfg.PointScalars)
     {
       fimpl +=
@@ -577,9 +1168,10 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
     {
       fimpl += "    vec3 bpDiffuse = diffuseColor * bpD;\n";
     }
-    fimpl += "    gl_FragData[0] = vec4(bpClamp01(ambientColor * bpAmbientLight + bpDiffuse +"
-             " specularColor * bpS), opacity);\n"
-             "  }\n";
+    fimpl += "    gl_FragData[0] = vec4(" +
+      Radiance(plan, "bpAV", "bpDiffuse", "specularColor * bpS") +
+      ", opacity);\n"
+      "  }\n";
     Replace(fs, "//VTK::Light::Impl", fimpl);
   }
   else
@@ -604,6 +1196,10 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
     dec += model;
     const std::string q = face ? "flat out " : "out ";
     dec += q + "vec3 bpDiffuseGSOutput;\n" + q + "vec3 bpSpecularGSOutput;\n";
+    if (plan.AO)
+    {
+      dec += q + "float bpAmbientVisGSOutput;\n";
+    }
     if (face && cfg.PointScalars)
     {
       dec += "flat out vec4 bpFaceColorGSOutput;\n";
@@ -620,15 +1216,24 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
       " bpViewDirection(bpC, vec3(0.0, 0.0, 1.0));\n"
       "  bool bpBack = cameraParallel == 1 ? bpFN.z < 0.0 : dot(bpFN, bpC) > 0.0;\n"
       "  if (bpBack) { bpFN = -bpFN; }\n"
-      "  float bpPower = bpSpecularPowerOverride >= 0.0 ? bpSpecularPowerOverride :";
-    start += cfg.BackfacePower ? " (bpBack ? specularPowerUniformBF : specularPowerUniform);\n"
-                               : " specularPowerUniform;\n";
+      "  float bpPower = bpPowerOf(";
+    start += cfg.BackfacePower ? "bpBack ? specularPowerUniformBF : specularPowerUniform);\n"
+                               : "specularPowerUniform);\n";
     start += "  vec3 bpD;\n"
              "  vec3 bpS;\n";
+    // One visibility point per triangle (this draw's triangles start at bpVisPrimitiveOffset).
+    start += rays ? "  int bpVisPoint = gl_PrimitiveIDIn + bpVisPrimitiveOffset;\n"
+                  : "  int bpVisPoint = 0;\n";
     std::string perVertex;
+    if (plan.AO)
+    {
+      start += "  float bpAV = bpAmbientVisibility(bpVisPoint);\n";
+      perVertex += "bpAmbientVisGSOutput = bpAV;\n    ";
+    }
     if (face)
     {
-      start += "  bpLightSums(bpC, bpFN, bpViewDirection(bpC, bpFN), bpPower, bpD, bpS);\n";
+      start += "  bpLightSums(bpC, bpFN, bpViewDirection(bpC, bpFN), bpPower, bpVisPoint, bpD,"
+               " bpS);\n";
       if (cfg.PointScalars)
       {
         start += "  vec4 bpFaceColor = (vertexColorVSOutput[0] + vertexColorVSOutput[1] +"
@@ -642,8 +1247,8 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
     {
       perVertex += "{\n"
                    "      vec3 bpPi = vertexVCVSOutput[i].xyz;\n"
-                   "      bpLightSums(bpPi, bpFN, bpViewDirection(bpPi, bpFN), bpPower, bpD,"
-                   " bpS);\n"
+                   "      bpLightSums(bpPi, bpFN, bpViewDirection(bpPi, bpFN), bpPower,"
+                   " bpVisPoint, bpD, bpS);\n"
                    "      bpDiffuseGSOutput = bpD";
       perVertex +=
         cfg.PointScalars ? " * (diffuseIntensity * vertexColorVSOutput[i].rgb);\n" : ";\n";
@@ -656,6 +1261,10 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
 
     const std::string fq = face ? "flat in " : "in ";
     std::string fdec = fq + "vec3 bpDiffuseVSOutput;\n" + fq + "vec3 bpSpecularVSOutput;\n";
+    if (plan.AO)
+    {
+      fdec += fq + "float bpAmbientVisVSOutput;\n";
+    }
     if (face && cfg.PointScalars)
     {
       fdec += "flat in vec4 bpFaceColorVSOutput;\n";
@@ -678,9 +1287,10 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
     {
       fimpl += "    vec3 bpDiffuse = diffuseColor * bpDiffuseVSOutput;\n";
     }
-    fimpl += "    gl_FragData[0] = vec4(bpClamp01(ambientColor * bpAmbientLight + bpDiffuse +"
-             " specularColor * bpSpecularVSOutput), opacity);\n"
-             "  }\n";
+    fimpl += "    gl_FragData[0] = vec4(" +
+      Radiance(plan, "bpAmbientVisVSOutput", "bpDiffuse", "specularColor * bpSpecularVSOutput") +
+      ", opacity);\n"
+      "  }\n";
     Replace(fs, "//VTK::Light::Impl", fimpl);
   }
 
@@ -736,16 +1346,17 @@ bool vtkBlinnPhongPass::PostReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-bool vtkBlinnPhongPass::SetShaderParameters(
-  vtkShaderProgram* program, vtkAbstractMapper*, vtkProp* prop, vtkOpenGLVertexArrayObject*)
+bool vtkBlinnPhongPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper,
+  vtkProp* prop, vtkOpenGLVertexArrayObject* vao)
 {
-  if (!program || !program->IsUniformUsed("bpAmbientLight"))
+  vtkOpenGLPolyDataMapper* pdm = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  if (!program ||
+    !(program->IsUniformUsed("bpAmbientLight") || program->IsUniformUsed("bpLightDiffuseI")))
   {
     return true; // a program this pass did not rewrite
   }
-  const Internals& in = *this->Internal;
+  Internals& in = *this->Internal;
   program->SetUniform3f("bpAmbientLight", in.Ambient);
-  program->SetUniformi("bpNumberOfLights", in.NumberOfLights);
   const int n = MaximumNumberOfLights;
   program->SetUniform1iv("bpLightPositional", n, in.Positional);
   program->SetUniform3fv("bpLightPosition", n, in.Position);
@@ -777,5 +1388,36 @@ bool vtkBlinnPhongPass::SetShaderParameters(
     }
   }
   program->SetUniformf("bpSpecularPowerOverride", power);
+
+  if (program->IsUniformUsed("bpVisOffset"))
+  {
+    // Which layout this program reads (its frequency), and where this prop's points are.
+    const VisibilityLayout layout = program->IsUniformUsed("bpVisViewportSize")
+      ? VisibilityLayout::Pixel
+      : (program->IsUniformUsed("bpVisPrimitiveOffset") ? VisibilityLayout::Triangle
+                                                        : VisibilityLayout::Vertex);
+    auto it = in.Visibility.find(prop);
+    const bool found = in.TextureActive && it != in.Visibility.end() && it->second.Layout == layout;
+    program->SetUniformi("bpVisOffset", found ? it->second.Offset : -1);
+    program->SetUniformi("bpVisStride", std::max(1, in.Stride));
+    if (in.TextureActive)
+    {
+      program->SetUniformi("bpVisibility", in.Texture->GetTextureUnit());
+    }
+    int primitiveOffset = 0;
+    if (found && layout == VisibilityLayout::Triangle && pdm && MapperAccess::IsStrips(pdm, vao))
+    {
+      primitiveOffset = it->second.StripOffset;
+    }
+    program->SetUniformi("bpVisPrimitiveOffset", primitiveOffset);
+    program->SetUniform2i("bpVisViewportOrigin", in.Viewport);
+    program->SetUniform2i("bpVisViewportSize", in.Viewport + 2);
+    if (!found && !in.WarnedComposite && vtkCompositePolyDataMapper2::SafeDownCast(mapper))
+    {
+      vtkWarningMacro("Composite data sets are not in the ray-traced scene: they cast no shadows"
+                      " and are not shadowed.");
+      in.WarnedComposite = true;
+    }
+  }
   return true;
 }

@@ -123,6 +123,47 @@ public:
   vtkGetMacro(MinimumDistance, double);
   ///@}
 
+  ///@{
+  /**
+   * Ambient occlusion: the ambient term ka Ia times the unoccluded fraction of
+   * `AmbientOcclusionSamples` cosine-weighted hemisphere rays (a deterministic low-discrepancy
+   * set, so images are reproducible) of length `AmbientOcclusionDistance` (<= 0, the default: a
+   * tenth of the traced scene's bounding-box diagonal), evaluated at the shading frequency.
+   * 0 samples (the default) is off. Negative counts and non-finite distances are rejected.
+   */
+  void SetAmbientOcclusionSamples(int n);
+  vtkGetMacro(AmbientOcclusionSamples, int);
+  void SetAmbientOcclusionDistance(double d);
+  vtkGetMacro(AmbientOcclusionDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * What the pass simulated (the per-frame plan; see the class description):
+   * - NumberOfBVHBuilds: Embree scenes built since the pass was created;
+   * - NumberOfRaysLastFrame: rays cast in the last render (primary + shadow + AO), and each kind,
+   *   and the rays not cast because they were not finite (such points count as unshadowed);
+   * - LastBVHBuildTime, LastRayTime: seconds spent building (0 when nothing was rebuilt) and
+   *   tracing in the last render.
+   */
+  vtkGetMacro(NumberOfBVHBuilds, vtkIdType);
+  vtkGetMacro(NumberOfRaysLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfPrimaryRaysLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfShadowRaysLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfAmbientOcclusionRaysLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfSkippedRaysLastFrame, vtkIdType);
+  vtkGetMacro(LastBVHBuildTime, double);
+  vtkGetMacro(LastRayTime, double);
+  ///@}
+
+  /**
+   * A readable key of the shader variant of the last render: the frequency, the number of
+   * lights and the terms compiled in (ambient, diffuse, specular, falloff=..., spot, shadows,
+   * ao), e.g. "Fragment lights=2 diffuse specular falloff=1/r^2 shadows". Empty before the first
+   * render.
+   */
+  const char* GetShaderVariantKey();
+
   /**
    * Number of times this pass rewrote a shader program's source (a memoized rewrite, e.g. when a
    * frequency used before is selected again, does not count).
@@ -182,10 +223,23 @@ protected:
   double MinimumDistance = 1e-6;
   vtkIdType NumberOfShaderBuilds = 0;
   vtkTimeStamp ShaderStageTime;
+  int AmbientOcclusionSamples = 0;
+  double AmbientOcclusionDistance = 0.0;
+  vtkIdType NumberOfBVHBuilds = 0;
+  vtkIdType NumberOfRaysLastFrame = 0;
+  vtkIdType NumberOfPrimaryRaysLastFrame = 0;
+  vtkIdType NumberOfShadowRaysLastFrame = 0;
+  vtkIdType NumberOfAmbientOcclusionRaysLastFrame = 0;
+  vtkIdType NumberOfSkippedRaysLastFrame = 0;
+  double LastBVHBuildTime = 0.0;
+  double LastRayTime = 0.0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;
   void operator=(const vtkBlinnPhongPass&) = delete;
+
+  void PlanFrame(vtkRenderer* ren);
+  void TraceVisibility(vtkRenderer* ren);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -21,6 +21,8 @@ struct ReferenceRenderer::Internals
   // Concatenated triangles: mesh index and triangle index within the mesh.
   std::vector<int32_t> TriMesh;
   std::vector<int32_t> TriLocal;
+  std::vector<int32_t> TriFirst;         // first concatenated triangle of each mesh
+  std::vector<uint64_t> VertexKeyOffset; // first concatenated vertex of each mesh
 
   void Release()
   {
@@ -54,6 +56,8 @@ void ReferenceRenderer::SetScene(const ReferenceScene& scene)
   in.Data = scene;
   in.TriMesh.clear();
   in.TriLocal.clear();
+  in.TriFirst.clear();
+  in.VertexKeyOffset.clear();
   if (!in.Device)
   {
     in.Device = rtcNewDevice(nullptr);
@@ -80,8 +84,12 @@ void ReferenceRenderer::SetScene(const ReferenceScene& scene)
   in.Scene = rtcNewScene(in.Device);
   rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
   int32_t meshIndex = 0;
+  uint64_t vertexBase = 0;
   for (const ReferenceMesh& m : scene.Meshes)
   {
+    in.TriFirst.push_back(static_cast<int32_t>(in.TriMesh.size()));
+    in.VertexKeyOffset.push_back(vertexBase);
+    vertexBase += m.Points.size();
     RTCGeometry geom = rtcNewGeometry(in.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // 3 floats per vertex plus 16 bytes of padding that Embree may read past the last vertex.
     float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -230,7 +238,8 @@ struct ShadingVisibility
 
 static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double aoDistance,
   const glm::dvec3& pWorld, const glm::dvec3& pLocal, const glm::dvec3& err, const glm::dvec3& ng,
-  const glm::dvec3& n, uint64_t pointKey, ShadingVisibility& vis, ReferenceImage& img)
+  const glm::dvec3& n, uint64_t pointKey, ShadingVisibility& vis,
+  ReferenceRenderer::RayCounts& counts)
 {
   vis.Lights.assign(scene.Lights.size(), 1.0);
   vis.Ambient = 1.0;
@@ -238,20 +247,24 @@ static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double 
   {
     for (size_t li = 0; li < scene.Lights.size(); ++li)
     {
+      const BlinnPhongLight& light = scene.Lights[li];
       glm::dvec3 l;
       double atten;
-      if (!LightGeometry(scene.Lights[li], pWorld, scene.MinDistance, l, atten) ||
-        !(glm::dot(n, l) > 0.0))
+      if (!(light.ShadowAttenuation > 0.0) ||
+        !LightGeometry(light, pWorld, scene.MinDistance, l, atten) || !(glm::dot(n, l) > 0.0))
       {
-        continue; // this light adds nothing here: no ray needed
+        continue; // casts no shadow, or adds nothing here: no ray needed
       }
       double tfar = std::numeric_limits<double>::infinity();
-      if (scene.Lights[li].Positional)
+      if (light.Positional)
       {
-        tfar = glm::length(scene.Lights[li].Position - pWorld) * (1.0 - 1e-7);
+        tfar = glm::length(light.Position - pWorld) * (1.0 - 1e-7);
       }
       const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, l);
-      vis.Lights[li] = Unoccluded(rtc, org, l, tfar, img.ShadowRays, img.SkippedRays) ? 1.0 : 0.0;
+      if (!Unoccluded(rtc, org, l, tfar, counts.Shadow, counts.Skipped))
+      {
+        vis.Lights[li] = 1.0 - std::min(1.0, light.ShadowAttenuation);
+      }
     }
   }
   if (scene.AOSamples > 0 && scene.Terms.Ambient)
@@ -273,7 +286,7 @@ static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double 
       const glm::dvec3 w =
         r * std::cos(phi) * tu + r * std::sin(phi) * tv + std::sqrt(std::max(0.0, 1.0 - u)) * n;
       const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, w);
-      open += Unoccluded(rtc, org, w, aoDistance, img.AORays, img.SkippedRays) ? 1 : 0;
+      open += Unoccluded(rtc, org, w, aoDistance, counts.AO, counts.Skipped) ? 1 : 0;
     }
     vis.Ambient = static_cast<double>(open) / scene.AOSamples;
   }
@@ -292,6 +305,14 @@ static glm::dvec3 ErrorBound(const glm::dvec3 q[3], const double b[3])
   return 4.0 * eps * mag + 2.0 * eps * glm::abs(sum);
 }
 
+namespace
+{
+bool NeedsVisibility(const ReferenceScene& sc)
+{
+  return sc.Shadows || (sc.AOSamples > 0 && sc.Terms.Ambient);
+}
+}
+
 glm::dvec3 ReferenceRenderer::Shade(
   const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const
 {
@@ -300,16 +321,235 @@ glm::dvec3 ReferenceRenderer::Shade(
   const ReferenceMesh& m = sc.Meshes[sp.Mesh];
   Visibility v;
   ShadingVisibility sv;
-  if (sc.Shadows || (sc.AOSamples > 0 && sc.Terms.Ambient))
+  if (NeedsVisibility(sc))
   {
     const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
-    ComputeVisibility(
-      in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, img);
+    RayCounts counts;
+    vtkShadingCore::ComputeVisibility(
+      in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, counts);
+    img.ShadowRays += counts.Shadow;
+    img.AORays += counts.AO;
+    img.SkippedRays += counts.Skipped;
     v.Lights = sv.Lights.data();
     v.Ambient = sv.Ambient;
   }
   return BlinnPhong(
     sp.P, sp.N, eye, m.Material, sc.Lights, sc.Ambient, sc.Terms, sc.MinDistance, v);
+}
+
+void ReferenceRenderer::SetLighting(const ReferenceScene& lighting)
+{
+  ReferenceScene& d = this->Internal->Data;
+  d.Lights = lighting.Lights;
+  d.Ambient = lighting.Ambient;
+  d.Background = lighting.Background;
+  d.Terms = lighting.Terms;
+  d.MinDistance = lighting.MinDistance;
+  d.Shadows = lighting.Shadows;
+  d.AOSamples = lighting.AOSamples;
+  d.AODistance = lighting.AODistance;
+}
+
+int ReferenceRenderer::GetVisibilityStride() const
+{
+  const ReferenceScene& sc = this->Internal->Data;
+  return (sc.Shadows ? static_cast<int>(sc.Lights.size()) : 0) +
+    (sc.AOSamples > 0 && sc.Terms.Ambient ? 1 : 0);
+}
+
+void ReferenceRenderer::ComputeVisibility(const ShadePoint& sp, float* out, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceScene& sc = in.Data;
+  if (!in.Scene || !NeedsVisibility(sc))
+  {
+    return;
+  }
+  const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
+  ShadingVisibility sv;
+  vtkShadingCore::ComputeVisibility(
+    in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, counts);
+  int k = 0;
+  if (sc.Shadows)
+  {
+    for (double v : sv.Lights)
+    {
+      out[k++] = static_cast<float>(v);
+    }
+  }
+  if (sc.AOSamples > 0 && sc.Terms.Ambient)
+  {
+    out[k] = static_cast<float>(sv.Ambient);
+  }
+}
+
+int32_t ReferenceRenderer::GetNumberOfTriangles() const
+{
+  return static_cast<int32_t>(this->Internal->TriMesh.size());
+}
+
+int32_t ReferenceRenderer::GetFirstTriangle(int32_t mesh) const
+{
+  return this->Internal->TriFirst[mesh];
+}
+
+std::array<uint32_t, 3> ReferenceRenderer::TriangleVertices(int32_t global) const
+{
+  const Internals& in = *this->Internal;
+  const glm::u32vec3 t = in.Data.Meshes[in.TriMesh[global]].Triangles[in.TriLocal[global]];
+  return { t.x, t.y, t.z };
+}
+
+uint64_t ReferenceRenderer::VertexKey(int32_t mesh, uint32_t vertex, bool back) const
+{
+  return (2 * (this->Internal->VertexKeyOffset[mesh] + vertex) + (back ? 1 : 0)) |
+    (uint64_t(1) << 62);
+}
+
+namespace
+{
+// The float (re-centred) vertices of a triangle, as Embree stores them.
+void LocalCorners(
+  const ReferenceMesh& m, const glm::u32vec3& tri, const glm::dvec3& center, glm::dvec3 q[3])
+{
+  const unsigned ids[3] = { tri.x, tri.y, tri.z };
+  for (int k = 0; k < 3; ++k)
+  {
+    const glm::dvec3 d = m.Points[ids[k]] - center;
+    q[k] = glm::dvec3(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
+  }
+}
+}
+
+ReferenceRenderer::ShadePoint ReferenceRenderer::FaceShadePoint(
+  int32_t global, const glm::dvec3& eye) const
+{
+  const Internals& in = *this->Internal;
+  const int32_t meshIndex = in.TriMesh[global];
+  const ReferenceMesh& m = in.Data.Meshes[meshIndex];
+  const glm::u32vec3 tri = m.Triangles[in.TriLocal[global]];
+  glm::dvec3 q[3];
+  LocalCorners(m, tri, in.Center, q);
+  const glm::dvec3 fn = FaceNormal(m, tri);
+  const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+  ShadePoint sp;
+  sp.Mesh = meshIndex;
+  sp.P = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
+  sp.Ng = fn;
+  sp.N = TowardEye(fn, fn, sp.P, eye);
+  sp.Error = ErrorBound(q, third);
+  sp.Key = static_cast<uint64_t>(global);
+  return sp;
+}
+
+ReferenceRenderer::ShadePoint ReferenceRenderer::VertexShadePoint(
+  int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceMesh& m = in.Data.Meshes[mesh];
+  const glm::dvec3 d = m.Points[vertex] - in.Center;
+  const glm::dvec3 q(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
+  const double one[3] = { 1.0, 0.0, 0.0 };
+  const glm::dvec3 qv[3] = { q, q, q };
+  ShadePoint sp;
+  sp.Mesh = mesh;
+  sp.P = m.Points[vertex];
+  const glm::dvec3 nv = SafeNormalize(m.Normals[vertex], fallback);
+  sp.N = back ? -nv : nv;
+  sp.Ng = sp.N; // a vertex has no face: offset along its normal
+  sp.Error = ErrorBound(qv, one);
+  sp.Key = this->VertexKey(mesh, vertex, back);
+  return sp;
+}
+
+namespace
+{
+struct PrimaryHit
+{
+  int32_t Mesh = -1;
+  uint32_t Triangle = 0;
+  double B[3] = { 0.0, 0.0, 0.0 };
+};
+
+// One primary ray (re-centred origin, unit direction); false when it is not finite or misses.
+bool TracePrimary(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, PrimaryHit& hit,
+  ReferenceRenderer::RayCounts& counts)
+{
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(org.x);
+  rh.ray.org_y = static_cast<float>(org.y);
+  rh.ray.org_z = static_cast<float>(org.z);
+  rh.ray.dir_x = static_cast<float>(dir.x);
+  rh.ray.dir_y = static_cast<float>(dir.y);
+  rh.ray.dir_z = static_cast<float>(dir.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  if (!(std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) && std::isfinite(rh.ray.org_z) &&
+        std::isfinite(rh.ray.dir_x) && std::isfinite(rh.ray.dir_y) &&
+        std::isfinite(rh.ray.dir_z)) ||
+    !(rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f))
+  {
+    ++counts.Skipped;
+    return false;
+  }
+  ++counts.Primary;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  rtcIntersect1(scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+  {
+    return false;
+  }
+  hit.Mesh = static_cast<int32_t>(rh.hit.geomID);
+  hit.Triangle = rh.hit.primID;
+  hit.B[1] = rh.hit.u;
+  hit.B[2] = rh.hit.v;
+  hit.B[0] = 1.0 - hit.B[1] - hit.B[2];
+  return true;
+}
+
+ReferenceRenderer::ShadePoint FragmentPoint(const ReferenceMesh& m, int32_t meshIndex,
+  const glm::u32vec3& tri, const double b[3], const glm::dvec3& center, const glm::dvec3& eye,
+  uint64_t key)
+{
+  glm::dvec3 q[3];
+  LocalCorners(m, tri, center, q);
+  const glm::dvec3 fn = FaceNormal(m, tri);
+  ReferenceRenderer::ShadePoint sp;
+  sp.Mesh = meshIndex;
+  sp.P = b[0] * m.Points[tri.x] + b[1] * m.Points[tri.y] + b[2] * m.Points[tri.z];
+  const glm::dvec3 ni = b[0] * m.Normals[tri.x] + b[1] * m.Normals[tri.y] + b[2] * m.Normals[tri.z];
+  sp.N = TowardEye(SafeNormalize(ni, fn), fn, sp.P, eye);
+  sp.Ng = fn;
+  sp.Error = ErrorBound(q, b);
+  sp.Key = key;
+  return sp;
+}
+}
+
+bool ReferenceRenderer::FragmentShadePoint(const glm::dvec3& origin, const glm::dvec3& direction,
+  uint64_t key, const glm::dvec3& eye, ShadePoint& sp, int32_t* globalTriangle,
+  RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  PrimaryHit hit;
+  if (!in.Scene || !TracePrimary(in.Scene, origin - in.Center, direction, hit, counts))
+  {
+    return false;
+  }
+  const ReferenceMesh& m = in.Data.Meshes[hit.Mesh];
+  sp = FragmentPoint(m, hit.Mesh, m.Triangles[hit.Triangle], hit.B, in.Center, eye, key);
+  if (globalTriangle)
+  {
+    *globalTriangle = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
+  }
+  return true;
 }
 
 ReferenceImage ReferenceRenderer::Render(
@@ -337,22 +577,10 @@ ReferenceImage ReferenceRenderer::Render(
   // Face and Vertex colours are computed once per triangle / vertex and reused.
   std::vector<glm::dvec3> faceCache(in.TriMesh.size(), glm::dvec3(-1.0));
   std::vector<std::vector<glm::dvec3>> vertexCache(in.Data.Meshes.size());
-  std::vector<uint64_t> vertexKeyOffset(in.Data.Meshes.size());
-  uint64_t vertexKeyBase = 0;
   for (size_t k = 0; k < in.Data.Meshes.size(); ++k)
   {
     vertexCache[k].assign(2 * in.Data.Meshes[k].Points.size(), glm::dvec3(-1.0));
-    vertexKeyOffset[k] = vertexKeyBase;
-    vertexKeyBase += in.Data.Meshes[k].Points.size();
   }
-  auto local = [&](const glm::dvec3& p)
-  {
-    const glm::dvec3 q = p - in.Center;
-    return glm::dvec3(static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z));
-  };
-
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
   for (int j = 0; j < img.Height; ++j)
   {
     for (int i = 0; i < img.Width; ++i)
@@ -366,64 +594,29 @@ ReferenceImage ReferenceRenderer::Render(
       const double x = (2.0 * (i + 0.5) / img.Width - 1.0) * t * aspect;
       const double y = (2.0 * (j + 0.5) / img.Height - 1.0) * t;
       const glm::dvec3 dir = glm::normalize(f + x * r + y * u);
-      RTCRayHit rh;
-      rh.ray.org_x = static_cast<float>(origin.x);
-      rh.ray.org_y = static_cast<float>(origin.y);
-      rh.ray.org_z = static_cast<float>(origin.z);
-      rh.ray.dir_x = static_cast<float>(dir.x);
-      rh.ray.dir_y = static_cast<float>(dir.y);
-      rh.ray.dir_z = static_cast<float>(dir.z);
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = std::numeric_limits<float>::infinity();
-      rh.ray.time = 0.0f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      if (!(std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) &&
-            std::isfinite(rh.ray.org_z) && std::isfinite(rh.ray.dir_x) &&
-            std::isfinite(rh.ray.dir_y) && std::isfinite(rh.ray.dir_z)))
-      {
-        ++img.SkippedRays;
-        continue;
-      }
-      ++img.Rays;
-      rtcIntersect1(in.Scene, &ctx, &rh);
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+      PrimaryHit hit;
+      RayCounts counts;
+      const bool found = TracePrimary(in.Scene, origin, dir, hit, counts);
+      img.Rays += counts.Primary;
+      img.SkippedRays += counts.Skipped;
+      if (!found)
       {
         continue;
       }
-      const int32_t meshIndex = static_cast<int32_t>(rh.hit.geomID);
+      const int32_t meshIndex = hit.Mesh;
       const ReferenceMesh& m = in.Data.Meshes[meshIndex];
-      int32_t global = 0;
-      for (int32_t k = 0; k < meshIndex; ++k)
-      {
-        global += static_cast<int32_t>(in.Data.Meshes[k].Triangles.size());
-      }
-      global += static_cast<int32_t>(rh.hit.primID);
+      const int32_t global = in.TriFirst[meshIndex] + static_cast<int32_t>(hit.Triangle);
       img.Triangle[pix] = global;
       img.Mesh[pix] = meshIndex;
-      const glm::u32vec3 tri = m.Triangles[rh.hit.primID];
-      const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
+      const glm::u32vec3 tri = m.Triangles[hit.Triangle];
       glm::dvec3 c;
       const glm::dvec3 fn = FaceNormal(m, tri);
-      const glm::dvec3 q[3] = { local(m.Points[tri.x]), local(m.Points[tri.y]),
-        local(m.Points[tri.z]) };
       if (frequency == ShadingFrequency::Face)
       {
         glm::dvec3& cached = faceCache[global];
         if (cached.x < 0.0)
         {
-          const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
-          ShadePoint sp;
-          sp.Mesh = meshIndex;
-          sp.P = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
-          sp.Ng = fn;
-          sp.N = TowardEye(fn, fn, sp.P, eye);
-          sp.Error = ErrorBound(q, third);
-          sp.Key = static_cast<uint64_t>(global);
-          cached = Clamp01(this->Shade(sp, eye, img));
+          cached = Clamp01(this->Shade(this->FaceShadePoint(global, eye), eye, img));
         }
         c = cached;
       }
@@ -435,42 +628,23 @@ ReferenceImage ReferenceRenderer::Render(
         const bool back = glm::dot(fn, eye - centroid) < 0.0;
         c = glm::dvec3(0.0);
         const unsigned ids[3] = { tri.x, tri.y, tri.z };
-        const double w[3] = { b0, b1, b2 };
         for (int k = 0; k < 3; ++k)
         {
           glm::dvec3& cached = vertexCache[meshIndex][2 * ids[k] + (back ? 1 : 0)];
           if (cached.x < 0.0)
           {
-            const double one[3] = { 1.0, 0.0, 0.0 };
-            const glm::dvec3 qv[3] = { q[k], q[k], q[k] };
-            ShadePoint sp;
-            sp.Mesh = meshIndex;
-            sp.P = m.Points[ids[k]];
-            const glm::dvec3 nv = SafeNormalize(m.Normals[ids[k]], fn);
-            sp.N = back ? -nv : nv;
-            sp.Ng = sp.N; // a vertex has no face: offset along its normal
-            sp.Error = ErrorBound(qv, one);
-            sp.Key =
-              (2 * (vertexKeyOffset[meshIndex] + ids[k]) + (back ? 1 : 0)) | (uint64_t(1) << 62);
-            cached = this->Shade(sp, eye, img);
+            cached = this->Shade(this->VertexShadePoint(meshIndex, ids[k], back, fn), eye, img);
           }
-          c += w[k] * cached;
+          c += hit.B[k] * cached;
         }
         // Unclamped vertex radiance is interpolated and the result clamped, as on the GPU.
         c = Clamp01(c);
       }
       else
       {
-        const double b[3] = { b0, b1, b2 };
-        ShadePoint sp;
-        sp.Mesh = meshIndex;
-        sp.P = b0 * m.Points[tri.x] + b1 * m.Points[tri.y] + b2 * m.Points[tri.z];
-        const glm::dvec3 ni = b0 * m.Normals[tri.x] + b1 * m.Normals[tri.y] + b2 * m.Normals[tri.z];
-        sp.N = TowardEye(SafeNormalize(ni, fn), fn, sp.P, eye);
-        sp.Ng = fn;
-        sp.Error = ErrorBound(q, b);
-        sp.Key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
-        c = Clamp01(this->Shade(sp, eye, img));
+        const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
+        c = Clamp01(
+          this->Shade(FragmentPoint(m, meshIndex, tri, hit.B, in.Center, eye, key), eye, img));
       }
       for (int k = 0; k < 3; ++k)
       {

@@ -40,6 +40,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -141,6 +142,61 @@ public:
 
   /// The radiance (not clamped) of one shading point, with shadows and AO when the scene asks.
   glm::dvec3 Shade(const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const;
+
+  /**
+   * Replaces the lights, the ambient and the effects of the scene given to SetScene() (its
+   * `Meshes` are ignored) without rebuilding the BVH: a moving camera or headlight needs no
+   * rebuild.
+   */
+  void SetLighting(const ReferenceScene& lighting);
+
+  /// Rays cast by one caller (each thread keeps its own and adds them up).
+  struct RayCounts
+  {
+    long long Primary = 0;
+    long long Shadow = 0;
+    long long AO = 0;
+    long long Skipped = 0; ///< not traced because they were not finite
+    long long Total() const { return this->Primary + this->Shadow + this->AO; }
+  };
+
+  /**
+   * Number of visibility values per shading point: one per light when the scene has shadows,
+   * then one for ambient occlusion when it has AO (and an ambient term); 0 when neither.
+   */
+  int GetVisibilityStride() const;
+
+  /**
+   * The visibility values of one shading point (GetVisibilityStride() floats): each light's
+   * factor 1 - ShadowAttenuation (1 - visible), then the unoccluded ambient fraction. Exactly
+   * what Shade() multiplies the terms by. Thread-safe.
+   */
+  void ComputeVisibility(const ShadePoint& sp, float* out, RayCounts& counts) const;
+
+  /**
+   * The shading points of Render() at each frequency, for renderers that shade elsewhere (the
+   * GPU pass) but need the same visibility:
+   * - Face: triangle `global` (in the concatenated list) at its centroid, its face normal turned
+   *   towards `eye`;
+   * - Vertex: vertex `vertex` of mesh `mesh`, with its normal (`back`: negated), the set a
+   *   triangle facing away from the eye uses; a zero normal falls back to `fallback`;
+   * - Fragment: the point a primary ray (origin and direction in world coordinates) hits, with
+   *   the normal interpolated and turned towards `eye`; false when it hits nothing (or is not
+   *   finite); `key` seeds the AO rotation (Render() uses the pixel index).
+   */
+  ShadePoint FaceShadePoint(int32_t global, const glm::dvec3& eye) const;
+  ShadePoint VertexShadePoint(
+    int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const;
+  bool FragmentShadePoint(const glm::dvec3& origin, const glm::dvec3& direction, uint64_t key,
+    const glm::dvec3& eye, ShadePoint& sp, int32_t* globalTriangle, RayCounts& counts) const;
+
+  /// Triangles in the concatenated list, the first one of each mesh, and a triangle's vertex
+  /// ids (in its mesh).
+  int32_t GetNumberOfTriangles() const;
+  int32_t GetFirstTriangle(int32_t mesh) const;
+  std::array<uint32_t, 3> TriangleVertices(int32_t global) const;
+  /// The AO key of a vertex shading point as Render() makes it.
+  uint64_t VertexKey(int32_t mesh, uint32_t vertex, bool back) const;
 
 private:
   struct Internals;

@@ -45,119 +45,6 @@ dvec3 V3(const double v[3])
   return { v[0], v[1], v[2] };
 }
 
-dvec3 TransformPoint(vtkMatrix4x4* m, const dvec3& p)
-{
-  const double in[4] = { p.x, p.y, p.z, 1.0 };
-  double out[4];
-  m->MultiplyPoint(in, out);
-  return dvec3(out[0], out[1], out[2]) / out[3];
-}
-
-// A lit actor's triangles in world coordinates.
-bool AddActor(vtkActor* actor, std::vector<vtkShadingCore::ReferenceMesh>& meshes)
-{
-  vtkMapper* mapper = actor->GetMapper();
-  if (mapper && mapper->GetNumberOfInputConnections(0) > 0)
-  {
-    mapper->GetInputAlgorithm()->Update(); // bring the pipeline up to date, as a render would
-  }
-  vtkPolyData* pd = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
-  vtkProperty* prop = actor->GetProperty();
-  if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() == 0 || !prop->GetLighting())
-  {
-    return false;
-  }
-  if (prop->GetRepresentation() != VTK_SURFACE)
-  {
-    return false;
-  }
-  vtkNew<vtkMatrix4x4> m;
-  actor->GetMatrix(m);
-  // Normal matrix: inverse transpose of the upper 3x3.
-  vtkNew<vtkMatrix3x3> nm;
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      nm->SetElement(i, j, m->GetElement(i, j));
-    }
-  }
-  nm->Invert();
-  nm->Transpose();
-
-  vtkShadingCore::ReferenceMesh mesh;
-  const vtkIdType n = pd->GetNumberOfPoints();
-  mesh.Points.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    mesh.Points[i] = TransformPoint(m, V3(p));
-  }
-  vtkDataArray* normals = pd->GetPointData()->GetNormals();
-  const bool hasNormals = normals && normals->GetNumberOfTuples() == n;
-  mesh.Normals.assign(n, dvec3(0.0));
-  if (hasNormals)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      double v[3], w[3];
-      normals->GetTuple(i, v);
-      nm->MultiplyPoint(v, w);
-      mesh.Normals[i] = vtkShadingCore::SafeNormalize(V3(w), dvec3(0.0));
-    }
-  }
-  vtkNew<vtkIdList> ids;
-  auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c)
-  {
-    mesh.Triangles.push_back(
-      { static_cast<unsigned>(a), static_cast<unsigned>(b), static_cast<unsigned>(c) });
-  };
-  vtkCellArray* polys = pd->GetPolys();
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, ids);
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
-    {
-      addTri(ids->GetId(0), ids->GetId(k), ids->GetId(k + 1));
-    }
-  }
-  vtkCellArray* strips = pd->GetStrips();
-  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
-  {
-    strips->GetCellAtId(c, ids);
-    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
-    {
-      if (k & 1)
-      {
-        addTri(ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2));
-      }
-      else
-      {
-        addTri(ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2));
-      }
-    }
-  }
-  if (!hasNormals)
-  {
-    // No point normals: each point gets zero, so the face normal is used everywhere.
-    mesh.Normals.assign(n, dvec3(0.0));
-  }
-  const dvec3 ac = V3(prop->GetAmbientColor()), dc = V3(prop->GetDiffuseColor()),
-              sc = V3(prop->GetSpecularColor());
-  mesh.Material.Ambient = prop->GetAmbient() * ac;
-  mesh.Material.Diffuse = prop->GetDiffuse() * dc;
-  mesh.Material.Specular = prop->GetSpecular() * sc;
-  mesh.Material.Power = prop->GetSpecularPower();
-  // vtkProperty clamps SpecularPower to [0, 128]; the pass's actor key lifts that limit.
-  vtkInformation* keys = actor->GetPropertyKeys();
-  if (keys && keys->Has(vtkBlinnPhongPass::SPECULAR_POWER()))
-  {
-    mesh.Material.Power = keys->Get(vtkBlinnPhongPass::SPECULAR_POWER());
-  }
-  meshes.push_back(std::move(mesh));
-  return true;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -213,18 +100,9 @@ bool vtkShadingReferenceRenderer::Render(
     return false;
   }
   vtkShadingCore::ReferenceScene scene;
-  vtkActorCollection* actors = ren->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* a = actors->GetNextActor(it))
-  {
-    if (a->GetVisibility())
-    {
-      AddActor(a, scene.Meshes);
-    }
-  }
+  vtkShadingScene::Meshes(ren, &scene.Meshes);
   scene.Ambient = V3(ren->GetAmbient());
-  scene.Shadows = this->Shadows;
+  scene.Shadows = this->Shadows || ren->GetUseShadows();
   scene.AOSamples = this->AmbientOcclusionSamples;
   scene.AODistance = this->AmbientOcclusionDistance;
   scene.Background = V3(ren->GetBackground());

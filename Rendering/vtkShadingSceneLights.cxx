@@ -1,12 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShadingSceneLights.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkAlgorithm.h"
+#include "vtkBlinnPhongPass.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMapper.h"
 #include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 
 #include <algorithm>
@@ -81,7 +95,140 @@ std::vector<SceneLight> Lights(vtkRenderer* renderer, vtkShadingCore::Falloff fa
     l.SpotDirection = -l.ToLight;
     l.CosCone = std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle()));
     l.SpotExponent = std::max(0.0, light->GetExponent());
+    l.ShadowAttenuation =
+      std::min(1.0, std::max(0.0, static_cast<double>(light->GetShadowAttenuation())));
     result.push_back(s);
+  }
+  return result;
+}
+
+namespace
+{
+// A lit actor's triangles in world coordinates.
+void AddMesh(vtkActor* actor, vtkPolyData* pd, vtkMatrix4x4* m, SceneMesh& source,
+  std::vector<vtkShadingCore::ReferenceMesh>& meshes)
+{
+  // Normal matrix: inverse transpose of the upper 3x3.
+  vtkNew<vtkMatrix3x3> nm;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      nm->SetElement(i, j, m->GetElement(i, j));
+    }
+  }
+  nm->Invert();
+  nm->Transpose();
+
+  vtkShadingCore::ReferenceMesh mesh;
+  const vtkIdType n = pd->GetNumberOfPoints();
+  mesh.Points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    mesh.Points[i] = TransformPoint(m, V3(p));
+  }
+  vtkDataArray* normals = pd->GetPointData()->GetNormals();
+  mesh.Normals.assign(n, glm::dvec3(0.0)); // none: the face normal is used everywhere
+  if (normals && normals->GetNumberOfTuples() == n && normals->GetNumberOfComponents() == 3)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double v[3], w[3];
+      normals->GetTuple(i, v);
+      nm->MultiplyPoint(v, w);
+      mesh.Normals[i] = vtkShadingCore::SafeNormalize(V3(w), glm::dvec3(0.0));
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    if (a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n)
+    {
+      mesh.Triangles.push_back(
+        { static_cast<unsigned>(a), static_cast<unsigned>(b), static_cast<unsigned>(c) });
+    }
+  };
+  vtkCellArray* polys = pd->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      addTri(ids->GetId(0), ids->GetId(k), ids->GetId(k + 1));
+    }
+  }
+  source.PolygonTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
+  vtkCellArray* strips = pd->GetStrips();
+  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
+  {
+    strips->GetCellAtId(c, ids);
+    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
+    {
+      if (k & 1)
+      {
+        addTri(ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2));
+      }
+      else
+      {
+        addTri(ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2));
+      }
+    }
+  }
+  vtkProperty* prop = actor->GetProperty();
+  const glm::dvec3 ac = V3(prop->GetAmbientColor()), dc = V3(prop->GetDiffuseColor()),
+                   sc = V3(prop->GetSpecularColor());
+  mesh.Material.Ambient = prop->GetAmbient() * ac;
+  mesh.Material.Diffuse = prop->GetDiffuse() * dc;
+  mesh.Material.Specular = prop->GetSpecular() * sc;
+  mesh.Material.Power = prop->GetSpecularPower();
+  // vtkProperty clamps SpecularPower to [0, 128]; the pass's actor key lifts that limit.
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (keys && keys->Has(vtkBlinnPhongPass::SPECULAR_POWER()))
+  {
+    mesh.Material.Power = keys->Get(vtkBlinnPhongPass::SPECULAR_POWER());
+  }
+  meshes.push_back(std::move(mesh));
+}
+}
+
+std::vector<SceneMesh> Meshes(
+  vtkRenderer* renderer, std::vector<vtkShadingCore::ReferenceMesh>* meshes)
+{
+  std::vector<SceneMesh> result;
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    vtkMapper* mapper = actor->GetMapper();
+    vtkProperty* prop = actor->GetProperty();
+    if (!actor->GetVisibility() || !mapper || !prop->GetLighting() ||
+      prop->GetRepresentation() != VTK_SURFACE)
+    {
+      continue;
+    }
+    if (mapper->GetNumberOfInputConnections(0) > 0)
+    {
+      mapper->GetInputAlgorithm()->Update(); // bring the pipeline up to date, as a render would
+    }
+    vtkPolyData* pd = vtkPolyData::SafeDownCast(mapper->GetInput());
+    if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    SceneMesh source;
+    source.Actor = actor;
+    source.Data = pd;
+    vtkNew<vtkMatrix4x4> m;
+    actor->GetMatrix(m);
+    std::copy(m->GetData(), m->GetData() + 16, source.Matrix);
+    if (meshes)
+    {
+      AddMesh(actor, pd, m, source, *meshes);
+    }
+    result.push_back(source);
   }
   return result;
 }

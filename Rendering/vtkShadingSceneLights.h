@@ -1,20 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkShadingSceneLights.h
- * @brief  A vtkRenderer's lights as lights of the shading model (vtkBlinnPhongCore.h).
+ * @brief  A vtkRenderer's lights and lit meshes as the shading model (vtkBlinnPhongCore.h) and
+ *         the ray tracer (vtkShadingReference.h) see them.
  *
- * The one place that reads VTK's lights for vtkShading: vtkBlinnPhongPass (which moves them to
- * view coordinates for its uniforms) and vtkShadingReferenceRenderer (which shades in world
- * coordinates) both call it, so the GPU and the CPU reference see the same lights.
+ * The one place that reads a VTK scene for vtkShading: vtkBlinnPhongPass (which moves the lights
+ * to view coordinates for its uniforms and traces shadows in the meshes) and
+ * vtkShadingReferenceRenderer (which shades in world coordinates) both call it, so the GPU and
+ * the CPU reference see the same lights and the same triangles.
  */
 #ifndef vtkShadingSceneLights_h
 #define vtkShadingSceneLights_h
 
 #include "vtkBlinnPhongCore.h"
 #include "vtkShadingModule.h" // for export macro
+#include "vtkShadingReference.h"
+#include "vtkType.h"
 
 #include <vector>
 
+class vtkActor;
+class vtkPolyData;
 class vtkRenderer;
 
 namespace vtkShadingScene
@@ -30,6 +36,15 @@ struct SceneLight
   bool FollowsCamera = false;
 };
 
+/// Where a mesh of Meshes() comes from.
+struct SceneMesh
+{
+  vtkActor* Actor = nullptr;
+  vtkPolyData* Data = nullptr;
+  vtkIdType PolygonTriangles = 0; ///< triangles from polygons (the strips' follow)
+  double Matrix[16] = {};         ///< the actor's matrix
+};
+
 /**
  * The switched-on lights of `renderer` with a positive intensity, in world coordinates:
  * headlights at the camera looking at its focal point, camera lights through the camera's
@@ -39,6 +54,17 @@ struct SceneLight
  */
 VTKSHADING_EXPORT std::vector<SceneLight> Lights(
   vtkRenderer* renderer, vtkShadingCore::Falloff falloff);
+
+/**
+ * The visible, lit, surface-represented actors of `renderer` whose mapper's input is a
+ * vtkPolyData with points, in the order of the renderer's actor collection (their pipelines are
+ * updated first, as a render would). When `meshes` is given, each is appended as triangles in
+ * world coordinates: points through the actor matrix, active point normals through its normal
+ * matrix (none: zero normals, so the face normal is used), polygons fanned (0, k, k+1), strips
+ * split, and the vtkProperty's material (SPECULAR_POWER() key of vtkBlinnPhongPass included).
+ */
+VTKSHADING_EXPORT std::vector<SceneMesh> Meshes(
+  vtkRenderer* renderer, std::vector<vtkShadingCore::ReferenceMesh>* meshes);
 
 } // namespace vtkShadingScene
 

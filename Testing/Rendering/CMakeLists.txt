@@ -6,7 +6,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType Filt
 find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
-  TestShadingFigures.cxx "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
+  TestShadingFigures.cxx TestPassEffects.cxx
+  "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11)
@@ -29,6 +30,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassSettings:Settings.*"
   "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*"
   "BlinnPhongPassMatchesReference:MatchesReference.*"
+  "BlinnPhongPassEffects:Effects.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")

@@ -12,8 +12,12 @@
 
 #include <gtest/gtest.h>
 
+#include "vtkPlaneSource.h"
+#include "vtkTriangleFilter.h"
+
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -88,40 +92,74 @@ vtkSmartPointer<vtkPolyData> WithNormals(vtkAlgorithmOutput* port)
   return out;
 }
 
-void Check(vtkPolyData* mesh, const glm::dvec3& eye, const glm::dvec3& focal, const char* what)
+// The scene of a test: its actors, lights and camera (added to a Scene's renderer).
+using SceneSetup = std::function<void(Scene&)>;
+
+// Renders `setup` at every frequency on the GPU and with the CPU reference (with the same
+// shadows and ambient occlusion) and compares covered, non-silhouette pixels.
+void Check(const SceneSetup& setup, const char* what, int aoSamples = 0)
 {
   for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
   {
     Scene scene(240, 240);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(mesh);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    vtkProperty* p = actor->GetProperty();
-    p->SetAmbient(0.15);
-    p->SetDiffuse(0.7);
-    p->SetDiffuseColor(0.9, 0.7, 0.5);
-    p->SetSpecular(0.5);
-    p->SetSpecularPower(40.0);
-    scene.Renderer->AddActor(actor);
-    scene.Renderer->SetAmbient(0.4, 0.4, 0.4);
-    scene.LookAt(eye, focal);
-    scene.AddLight(focal + glm::dvec3(1.5, 2.0, 2.5), true, 12.0);
-    scene.AddLight(glm::dvec3(-1.0, 0.5, 1.0), false, 0.4, glm::dvec3(0.6, 0.7, 1.0));
+    setup(scene);
     scene.Pass->SetFrequency(f);
+    scene.Pass->SetAmbientOcclusionSamples(aoSamples);
     const Image gpu = scene.Render();
     vtkNew<vtkShadingReferenceRenderer> ref;
     ref->SetFrequency(f);
+    ref->SetAmbientOcclusionSamples(aoSamples);
     vtkNew<vtkImageData> cpu, ids;
     ASSERT_TRUE(ref->Render(scene.Renderer, gpu.W, gpu.H, cpu, ids));
     const Stats s = Compare(gpu, cpu, ids, f == vtkBlinnPhongPass::FACE);
-    std::printf("%s %s: %ld px, mean %.3f/255, p99 %.1f/255\n", what,
-      vtkBlinnPhongPass::GetFrequencyAsString(f), s.Pixels, 255 * s.Mean, 255 * s.P99);
+    std::printf("%s %s: %ld px, mean %.3f/255, p99 %.1f/255 (GPU rays %lld, CPU shadow+AO rays "
+                "%lld)\n",
+      what, vtkBlinnPhongPass::GetFrequencyAsString(f), s.Pixels, 255 * s.Mean, 255 * s.P99,
+      static_cast<long long>(scene.Pass->GetNumberOfRaysLastFrame()),
+      static_cast<long long>(
+        ref->GetNumberOfShadowRays() + ref->GetNumberOfAmbientOcclusionRays()));
     EXPECT_GT(s.Pixels, f == vtkBlinnPhongPass::FACE ? 500 : 4000) << what;
     EXPECT_LE(s.Mean, 1.0 / 255.0) << what << " " << vtkBlinnPhongPass::GetFrequencyAsString(f);
     EXPECT_LE(s.P99, 3.0 / 255.0) << what << " " << vtkBlinnPhongPass::GetFrequencyAsString(f);
   }
+}
+
+vtkSmartPointer<vtkActor> AddMesh(Scene& scene, vtkPolyData* mesh)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkProperty* p = actor->GetProperty();
+  p->SetAmbient(0.15);
+  p->SetDiffuse(0.7);
+  p->SetDiffuseColor(0.9, 0.7, 0.5);
+  p->SetSpecular(0.5);
+  p->SetSpecularPower(40.0);
+  scene.Renderer->AddActor(actor);
+  return actor;
+}
+
+void Check(vtkPolyData* mesh, const glm::dvec3& eye, const glm::dvec3& focal, const char* what)
+{
+  Check(
+    [&](Scene& scene)
+    {
+      AddMesh(scene, mesh);
+      scene.Renderer->SetAmbient(0.4, 0.4, 0.4);
+      scene.LookAt(eye, focal);
+      scene.AddLight(focal + glm::dvec3(1.5, 2.0, 2.5), true, 12.0);
+      scene.AddLight(glm::dvec3(-1.0, 0.5, 1.0), false, 0.4, glm::dvec3(0.6, 0.7, 1.0));
+    },
+    what);
+}
+
+vtkSmartPointer<vtkPolyData> Bunny()
+{
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(VTKSHADING_DATA_DIR "/bunny.ply");
+  return WithNormals(reader->GetOutputPort());
 }
 }
 
@@ -136,14 +174,64 @@ TEST(MatchesReference, Sphere)
 
 TEST(MatchesReference, Bunny)
 {
-  vtkNew<vtkPLYReader> reader;
-  reader->SetFileName(VTKSHADING_DATA_DIR "/bunny.ply");
-  reader->Update();
-  vtkPolyData* b = reader->GetOutput();
+  vtkSmartPointer<vtkPolyData> b = Bunny();
   ASSERT_GT(b->GetNumberOfPolys(), 0);
   double c[3];
   b->GetCenter(c);
   const double r = b->GetLength();
-  Check(WithNormals(reader->GetOutputPort()), { c[0], c[1], c[2] + 2.2 * r },
-    glm::dvec3(c[0], c[1], c[2]), "bunny");
+  Check(b, { c[0], c[1], c[2] + 2.2 * r }, glm::dvec3(c[0], c[1], c[2]), "bunny");
+}
+
+// The bunny on a ground plane, two point lights, shadows (vtkRenderer::UseShadows) and ambient
+// occlusion: the GPU's visibility at each frequency is the CPU reference's.
+TEST(MatchesReference, BunnyOnPlaneWithShadowsAndAO)
+{
+  vtkSmartPointer<vtkPolyData> b = Bunny();
+  double bounds[6];
+  b->GetBounds(bounds);
+  const glm::dvec3 c(
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+  const double r = b->GetLength();
+  // The ground (y = the bunny's lowest point), 16 x 16 quads so Face and Vertex resolve shadows.
+  vtkNew<vtkPlaneSource> ground;
+  ground->SetOrigin(c.x - r, bounds[2], c.z - r);
+  ground->SetPoint1(c.x + r, bounds[2], c.z - r);
+  ground->SetPoint2(c.x - r, bounds[2], c.z + r);
+  ground->SetResolution(16, 16);
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(ground->GetOutputPort());
+  tri->Update();
+  auto setup = [&](Scene& scene)
+  {
+    AddMesh(scene, b);
+    AddMesh(scene, tri->GetOutput())->GetProperty()->SetDiffuseColor(0.8, 0.8, 0.8);
+    scene.Renderer->SetAmbient(0.5, 0.5, 0.5);
+    scene.Renderer->UseShadowsOn();
+    scene.LookAt(c + glm::dvec3(0.4 * r, 0.9 * r, 1.6 * r), c);
+    // Intensities in units of r^2, so the lit ground is bright but not saturated.
+    scene.AddLight(c + glm::dvec3(0.6 * r, 0.8 * r, 0.5 * r), true, 0.9 * r * r);
+    scene.AddLight(c + glm::dvec3(-0.7 * r, 0.6 * r, 0.2 * r), true, 0.4 * r * r);
+  };
+  // Shadows must be there: the shadowed image differs from the unshadowed one.
+  {
+    Scene scene(240, 240);
+    setup(scene);
+    const Image shadowed = scene.Render();
+    EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 1000);
+    EXPECT_EQ(scene.Pass->GetNumberOfBVHBuilds(), 1);
+    scene.Renderer->UseShadowsOff();
+    const Image plain = scene.Render();
+    long darker = 0;
+    for (int j = 0; j < plain.H; ++j)
+    {
+      for (int i = 0; i < plain.W; ++i)
+      {
+        darker += plain.At(i, j)[0] > shadowed.At(i, j)[0] + 10 ? 1 : 0;
+      }
+    }
+    std::printf("bunny on plane: %ld pixels darker with shadows\n", darker);
+    EXPECT_GT(darker, 500);
+    EXPECT_EQ(scene.Pass->GetNumberOfRaysLastFrame(), 0);
+  }
+  Check(setup, "bunny on plane, shadows + AO 8", 8);
 }
