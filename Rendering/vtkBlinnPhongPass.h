@@ -41,13 +41,39 @@
  * - Fragment (Phong, default): the mapper's interpolated normal and position, model per
  *   fragment; a zero-length interpolated normal falls back to the face normal from dFdx/dFdy.
  *
+ * Shadows and ambient occlusion (Embree, on the CPU; the GPU reads the result):
+ * - shadows when the renderer asks (vtkRenderer::SetUseShadows(true), VTK's and OSPRay's
+ *   convention): each light's diffuse and specular terms times 1 - a (1 - visible), with a the
+ *   light's vtkLight::ShadowAttenuation (default 1; 0 opts the light out: no rays);
+ * - ambient occlusion with SetAmbientOcclusionSamples(n > 0): ka Ia times the unoccluded
+ *   fraction of n cosine-weighted hemisphere rays;
+ * - both at the shading frequency, with the CPU reference renderer's code
+ *   (vtkShadingCore::ReferenceRenderer): Face once per triangle at its centroid, Vertex once per
+ *   vertex and side (n, -n) then interpolated, Fragment once per pixel (a primary ray through the
+ *   pixel centre finds the point). The values go to the shaders as a float buffer texture.
+ * - the Embree scene holds every visible lit surface actor whose input is a vtkPolyData (its
+ *   actor matrix applied, re-centred in double before the float BVH) and is rebuilt only when an
+ *   actor, its data (MTime), its matrix or its visibility changes; a moving camera only re-casts.
+ *   Composite data sets neither cast nor receive shadows (a warning says so).
+ * - ray origins are offset by a floating-point error bound (pbrt-style), not an epsilon; a point
+ *   whose ray would not be finite is unshadowed and counted (GetNumberOfSkippedRaysLastFrame).
+ *
+ * Simulate only what the scene calls for: each render derives a plan from the scene (which lights
+ * are on and positional or spots, whether any lit prop has ka > 0 with a non-zero renderer
+ * ambient, ks > 0 with a specular light, whether shadows or AO are asked for and possible). No
+ * shadows and no AO: no Embree device, no BVH, no rays. The shaders are compiled with only the
+ * plan's terms (no specular code when ks = 0 everywhere, no falloff code without a positional
+ * light, no ambient term without ambient, the light loop unrolled to the number of lights);
+ * GetShaderVariantKey() names them, GetNumberOfBVHBuilds() and GetNumberOfRaysLastFrame() count
+ * the ray work.
+ *
  * Props the mapper does not light (Lighting off, points and lines without normals, 2D actors,
  * text), PBR materials, selection renders and vtkLightingMapPass renders are left unchanged.
  * Lit points and lines (with normals) are shaded per fragment whatever the frequency.
  *
- * Shader caching: the frequency is part of the generated source, and GetShaderStageMTime()
- * changes when the frequency does, so mappers rebuild their source and VTK's shader cache
- * (keyed on the source's MD5) returns the program compiled before for that variant. The pass
+ * Shader caching: the frequency and the plan's variant are part of the generated source, and
+ * GetShaderStageMTime() changes when either does, so mappers rebuild their source and VTK's shader
+ * cache (keyed on the source's MD5) returns the program compiled before for that variant. The pass
  * memoizes its own rewrites (keyed on the incoming sources and the variant);
  * GetNumberOfShaderBuilds() counts the rewrites it actually performed, so switching back to a
  * frequency used before does not increase it.

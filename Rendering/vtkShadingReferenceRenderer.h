@@ -63,7 +63,9 @@ public:
   ///@{
   /**
    * Shadows: each light's diffuse and specular terms times its visibility (Embree occlusion rays
-   * from the shading point). Default off.
+   * from the shading point; a light's vtkLight::ShadowAttenuation scales how much its shadow
+   * blocks, 0 = casts none). On when this flag or the renderer's UseShadows is set, as in
+   * vtkBlinnPhongPass. Default off.
    */
   vtkSetMacro(Shadows, bool);
   vtkGetMacro(Shadows, bool);

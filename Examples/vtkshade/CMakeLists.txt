@@ -86,8 +86,10 @@ foreach (_w IN ITEMS uniform angle)
   vtkshade_ok(Bunny.Weighting.${_w} bunny_${_w}.png 320x240 STDOUT "normals: ${_w}"
     ARGS "${_bunny}" -o "${_dir}/bunny_${_w}.png" --size 320x240 --weighting ${_w})
 endforeach ()
-vtkshade_ok(Bunny.ShadowsAO bunny_shadows_ao.png 320x240 STDOUT "shadows; AO 8 rays.*\\(cpu"
+vtkshade_ok(Bunny.ShadowsAO bunny_shadows_ao.png 320x240 STDOUT "shadows; AO 8 rays.*\\(gpu"
   ARGS "${_bunny}" -o "${_dir}/bunny_shadows_ao.png" --size 320x240 --shadows --ao 8)
+vtkshade_ok(Bunny.ShadowsAO.CPU bunny_shadows_ao_cpu.png 320x240 STDOUT "shadows; AO 8 rays.*\\(cpu"
+  ARGS "${_bunny}" -o "${_dir}/bunny_shadows_ao_cpu.png" --size 320x240 --shadows --ao 8 --cpu)
 vtkshade_ok(Bunny.Progress bunny_progress.png 160x120 STDOUT "normals: 100%"
   ARGS "${_bunny}" -o "${_dir}/bunny_progress.png" --size 160x120 --progress)
 vtkshade_ok(Bunny.NoDisplay bunny_nodisplay.png 160x120 STDOUT "no X display.*\\(cpu"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkshade: renders a mesh file to a PNG with vtkVertexNormals and vtkBlinnPhongPass (or, with
-// --cpu, --shadows or --ao, or without a display, with the CPU reference renderer).
+// --cpu, or without a display, with the CPU reference renderer).
 #include "vtkBlinnPhongPass.h"
 #include "vtkShadingReferenceRenderer.h"
 #include "vtkVertexNormals.h"
@@ -87,8 +87,8 @@ options:
                            the mesh)
   --ambient r,g,b          the renderer's ambient light Ia (default 1,1,1; the material's ka is 0.1)
   --specular ks,p          specular coefficient and power (default 0.3,40; any p >= 0)
-  --shadows                shadows (CPU reference renderer: not yet in the GPU pass)
-  --ao N                   ambient occlusion with N rays per shading point (CPU reference renderer)
+  --shadows                shadows (Embree occlusion rays, at the shading frequency)
+  --ao N                   ambient occlusion with N rays per shading point
   --size WxH               image size (default 800x600)
   --camera az,el,zoom      degrees of azimuth and elevation and a zoom factor, after the auto-fit
   --cpu                    render with the CPU reference renderer (automatic without a display)
@@ -900,20 +900,17 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
   }
 
   // Which renderer: the GPU pass when a display can be opened, else the CPU reference.
-  const bool cpuOnlyEffects = o.Shadows || o.AOSamples > 0;
+  // Shadows and AO (both renderers) follow the VTK convention: vtkRenderer::UseShadows.
+  renderer->SetUseShadows(o.Shadows);
   void* display = nullptr;
   std::string note;
-  if (!o.CPU && !cpuOnlyEffects)
+  if (!o.CPU)
   {
     display = vtkshade::OpenDisplay();
     if (!display)
     {
       note = "no X display, using the CPU reference renderer";
     }
-  }
-  else if (cpuOnlyEffects && !o.CPU)
-  {
-    note = "shadows and AO are not yet in the GPU pass, using the CPU reference renderer";
   }
   struct DisplayGuard
   {
@@ -924,7 +921,7 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
   {
     if (o.Output.empty())
     {
-      Fail("--interactive needs an X display and the GPU pass (not --cpu, --shadows or --ao)");
+      Fail("--interactive needs an X display and the GPU pass (not --cpu)");
     }
     note += std::string(note.empty() ? "" : "; ") + "--interactive ignored (no window)";
   }
@@ -942,6 +939,7 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
   {
     pass->SetDelegatePass(vtkNew<vtkRenderStepsPass>());
     pass->SetFrequency(o.Frequency);
+    pass->SetAmbientOcclusionSamples(o.AOSamples);
     renderer->SetPass(pass);
     window->SetMultiSamples(0);
     window->SetSize(o.Width, o.Height);
@@ -969,7 +967,6 @@ int Run(int argc, char* argv[], CapturingOutputWindow* log)
     engine = "cpu";
     vtkNew<vtkShadingReferenceRenderer> reference;
     reference->SetFrequency(o.Frequency);
-    reference->SetShadows(o.Shadows);
     reference->SetAmbientOcclusionSamples(o.AOSamples);
     log->Clear();
     if (!reference->Render(renderer, o.Width, o.Height, image) || !log->Errors.empty())
