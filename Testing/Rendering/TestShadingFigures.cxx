@@ -4,7 +4,9 @@
  *   Fig. 2  the three reflection components and their sum;
  *   Fig. 3  the specular lobe for several p;
  *   Fig. 8  flat / Gouraud / Phong on spheres at three tessellations;
- *   and the bunny at the three frequencies.
+ *   the bunny at the three frequencies;
+ *   the falloff scene: the bunny on a ground plane, two point lights, shadows and AO, at the
+ *   three frequencies.
  * Each image is checked twice against Testing/Data/Baseline/<name>.png: with VTK's
  * vtkTesting::RegressionTest (low threshold), and strictly (no shift, no averaging: every pixel
  * within 2/255 and the mean within 0.2/255). A missing baseline fails the test. Set
@@ -21,6 +23,7 @@
 #include "vtkPLYReader.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
@@ -28,6 +31,7 @@
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkTesting.h"
+#include "vtkTriangleFilter.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
@@ -44,6 +48,10 @@ struct Cell
   vtkSmartPointer<vtkPolyData> Mesh;
   int Frequency = vtkBlinnPhongPass::FRAGMENT;
   double Ka = 0.1, Kd = 0.7, Ks = 0.5, P = 60.0;
+  // The falloff scene of the seed: the mesh on a ground plane, two point lights, shadows and
+  // ambient occlusion (0: off).
+  bool Ground = false;
+  int AOSamples = 0;
 };
 
 vtkSmartPointer<vtkPolyData> SphereMesh(int theta, int phi)
@@ -111,6 +119,36 @@ void RenderGrid(vtkRenderWindow* win, int cols, int rows, const std::vector<Cell
     vtkCamera* cam = ren->GetActiveCamera();
     cam->SetFocalPoint(cx, cy, cz);
     cam->SetPosition(cx, cy, cz + 2.4 * size);
+    if (cells[k].Ground)
+    {
+      vtkNew<vtkPlaneSource> ground;
+      ground->SetOrigin(cx - size, b[2], cz - size);
+      ground->SetPoint1(cx + size, b[2], cz - size);
+      ground->SetPoint2(cx - size, b[2], cz + size);
+      ground->SetResolution(24, 24);
+      vtkNew<vtkTriangleFilter> tri;
+      tri->SetInputConnection(ground->GetOutputPort());
+      vtkNew<vtkPolyDataMapper> gm;
+      gm->SetInputConnection(tri->GetOutputPort());
+      vtkNew<vtkActor> ga;
+      ga->SetMapper(gm);
+      ga->GetProperty()->SetAmbient(cells[k].Ka);
+      ga->GetProperty()->SetDiffuse(0.45);
+      ga->GetProperty()->SetSpecular(0.0);
+      ren->AddActor(ga);
+      ren->SetUseShadows(true);
+      pass->SetAmbientOcclusionSamples(cells[k].AOSamples);
+      cam->SetFocalPoint(cx, b[2] + 0.25 * size, cz);
+      cam->SetPosition(cx + 0.6 * size, cy + 2.0 * size, cz + 2.6 * size);
+      vtkNew<vtkLight> second;
+      second->SetLightTypeToSceneLight();
+      second->SetPositional(true);
+      second->SetConeAngle(180.0);
+      second->SetPosition(cx - 1.0 * size, cy + 0.6 * size, cz + 0.4 * size);
+      second->SetColor(0.6, 0.7, 1.0);
+      second->SetIntensity(0.6 * size * size);
+      ren->AddLight(second);
+    }
     cam->SetViewUp(0, 1, 0);
     cam->SetViewAngle(30.0);
     ren->ResetCameraClippingRange();
@@ -256,4 +294,23 @@ TEST(Figures, BunnyAtEveryFrequency)
   vtkNew<vtkRenderWindow> win;
   RenderGrid(win, 3, 1, cells);
   CheckAgainstBaseline(win, "bunny-frequencies");
+}
+
+TEST(Figures, BunnyOnGroundShadowsAOAtEveryFrequency)
+{
+  const auto mesh = BunnyMesh();
+  std::vector<Cell> cells;
+  for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
+  {
+    Cell c;
+    c.Mesh = mesh;
+    c.Frequency = f;
+    c.Ka = 0.3;
+    c.Ground = true;
+    c.AOSamples = 16;
+    cells.push_back(c);
+  }
+  vtkNew<vtkRenderWindow> win;
+  RenderGrid(win, 3, 1, cells);
+  CheckAgainstBaseline(win, "bunny-ground-shadows-ao");
 }
