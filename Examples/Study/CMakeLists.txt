@@ -1,9 +1,32 @@
-find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersSources IOPLY)
-add_executable(vtkshading-study vtkshading-study.cxx)
-target_include_directories(vtkshading-study PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")
+# vtkshading-study: the accuracy-cost study (see vtkshading-study.cxx and the README).
+# The charts (vtkChartXY in a vtkContextView) pull in VTK::ViewsContext2D and, for the view's
+# interactor, VTK::InteractionStyle, which depends on VTK::mpi: its find_package(MPI COMPONENTS C)
+# needs the C language, and the imported dependency targets must be visible at the top level (as
+# in Examples/vtkshade).
+enable_language(C)
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersSources FiltersModeling IOPLY
+  IOImage RenderingOpenGL2 RenderingFreeType RenderingContextOpenGL2 ViewsContext2D ChartsCore
+  InteractionStyle)
+find_package(X11 REQUIRED)
+get_property(_study_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+foreach (_target IN LISTS _study_imported)
+  if (NOT _target MATCHES "^(VTK|X11)::")
+    set_property(TARGET ${_target} PROPERTY IMPORTED_GLOBAL TRUE)
+  endif ()
+endforeach ()
+
+add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx
+  "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
+target_include_directories(vtkshading-study PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common"
+  "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(vtkshading-study PRIVATE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}"
   VTKSHADING_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
 target_link_libraries(vtkshading-study PRIVATE vtkShading::Shading VTK::FiltersCore
-  VTK::FiltersSources VTK::IOPLY)
+  VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY VTK::IOImage VTK::RenderingOpenGL2
+  VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::ViewsContext2D VTK::ChartsCore
+  VTK::InteractionStyle X11::X11)
+vtk_module_autoinit(TARGETS vtkshading-study
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+  VTK::InteractionStyle)
 install(TARGETS vtkshading-study RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shared declarations of vtkshading-study's parts (normals, shading, outputs).
+#ifndef vtkShadingStudy_h
+#define vtkShadingStudy_h
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace vtkShadingStudy
+{
+
+enum class StudyMode
+{
+  Smoke, ///< the smallest levels (the CTest smoke run)
+  Quick, ///< the default: under five minutes on a 2-core machine
+  Full   ///< adds the finest levels
+};
+
+inline double NowMs()
+{
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+/// Median wall time (ms) of `reps` runs of f.
+inline double MedianMs(const std::function<void()>& f, int reps)
+{
+  std::vector<double> t;
+  for (int i = 0; i < reps; ++i)
+  {
+    const double t0 = NowMs();
+    f();
+    t.push_back(NowMs() - t0);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+/// The shipped bunny (source tree, else the installed copy).
+inline std::string BunnyPath()
+{
+  std::string bunny = VTKSHADING_DATA_DIR "/bunny.ply";
+  std::ifstream probe(bunny);
+  if (!probe)
+  {
+    bunny = VTKSHADING_INSTALLED_DATA_DIR "/bunny.ply";
+  }
+  return bunny;
+}
+
+/// Part 1: writes normals_accuracy.md/csv into `out`; returns the Markdown.
+std::string RunNormalsStudy(const std::string& out, StudyMode mode);
+
+/// One configuration of the shading study (one row of results.csv).
+struct Row
+{
+  std::string Surface;
+  std::string Renderer;  ///< gpu-pass or cpu-reference
+  std::string Frequency; ///< face, vertex, fragment
+  std::string Weighting; ///< uniform, area, angle, max; "face" for Face frequency
+  std::string Precision; ///< float (GPU pass), double (CPU reference), double-points
+  long long Triangles = 0;
+  std::string Effects = "none"; ///< none, shadows, shadows+ao
+  std::string Reference;        ///< what the error is measured against
+  double RMSE = 0, Max = 0, InteriorRMSE = 0, InteriorMax = 0, SilhouetteRMSE = 0,
+         SilhouetteMax = 0;
+  long InteriorPixels = 0, SilhouettePixels = 0;
+  double NormalsMs = 0, BVHMs = 0, RaysMs = 0, DrawMs = 0, FirstFrameMs = 0;
+  double TotalMs() const { return this->NormalsMs + this->BVHMs + this->RaysMs + this->DrawMs; }
+};
+
+} // namespace vtkShadingStudy
+
+#endif

@@ -1,0 +1,35 @@
+# The accuracy-cost study's tests (label "study"): the analytic truth and the error metrics
+# (GoogleTest, no display needed), and a smoke run of vtkshading-study on its smallest levels
+# with a check of everything it writes (needs an X display: run ctest under xvfb-run -a).
+find_package(VTK 9.1 REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
+
+set(_study_src "${PROJECT_SOURCE_DIR}/Examples/Study")
+foreach (_test IN ITEMS TestStudyTruth TestStudyMetrics)
+  add_executable(${_test} ${_test}.cxx)
+  target_include_directories(${_test} PRIVATE "${_study_src}" "${PROJECT_SOURCE_DIR}/Rendering")
+  target_link_libraries(${_test} PRIVATE GTest::gtest_main glm::glm)
+  add_test(NAME ${_test} COMMAND ${_test})
+  set_tests_properties(${_test} PROPERTIES LABELS "study;unit")
+endforeach ()
+
+add_executable(vtkshading-study-check vtkshading-study-check.cxx)
+target_link_libraries(vtkshading-study-check PRIVATE VTK::IOImage VTK::CommonDataModel
+  VTK::CommonCore)
+
+if (NOT TARGET vtkshading-study)
+  return ()
+endif ()
+set(_dir "${CMAKE_CURRENT_BINARY_DIR}/smoke")
+add_test(NAME StudySmoke.Run COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshading-study>"
+  "-DDIR=${_dir}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunStudy.cmake")
+set_tests_properties(StudySmoke.Run PROPERTIES LABELS "study;rendering" TIMEOUT 600
+  FIXTURES_SETUP study_smoke)
+add_test(NAME StudySmoke.Check COMMAND vtkshading-study-check "${_dir}")
+set_tests_properties(StudySmoke.Check PROPERTIES LABELS "study;rendering"
+  FIXTURES_REQUIRED study_smoke)
+# The checker must reject a folder whose error rises with tessellation or whose files are broken.
+add_test(NAME StudySmoke.CheckRejectsBroken COMMAND "${CMAKE_COMMAND}"
+  "-DCHECKER=$<TARGET_FILE:vtkshading-study-check>" "-DDIR=${_dir}"
+  "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/broken" -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckRejects.cmake")
+set_tests_properties(StudySmoke.CheckRejectsBroken PROPERTIES LABELS "study;rendering"
+  FIXTURES_REQUIRED study_smoke)
