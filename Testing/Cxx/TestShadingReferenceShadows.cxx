@@ -245,3 +245,48 @@ TEST(ReferenceShadows, PointLightFallsOffAsInverseSquare)
     EXPECT_NEAR(ld / l0, h * h * h / r3, 0.02 * h * h * h / r3) << d;
   }
 }
+
+// Non-finite geometry never reaches Embree as a ray: a mesh with a NaN and an infinite point
+// renders with shadows and AO at every frequency, every value finite, and the rays of a
+// non-finite point are counted as skipped (the point is unshadowed).
+TEST(ReferenceShadows, NonFinitePointsAreNeverTraced)
+{
+  ReferenceScene scene;
+  ReferenceMesh bad = Quad(dvec3(0.0, 0.0, 0.5), dvec3(0.5, 0, 0), dvec3(0, 0.5, 0));
+  bad.Points.push_back(dvec3(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.5));
+  bad.Points.push_back(dvec3(0.0, std::numeric_limits<double>::infinity(), 0.5));
+  bad.Normals.push_back(dvec3(std::numeric_limits<double>::quiet_NaN()));
+  bad.Normals.push_back(dvec3(0, 0, 1));
+  bad.Triangles.push_back({ 0u, 1u, 4u });
+  bad.Triangles.push_back({ 1u, 2u, 5u });
+  scene.Meshes = { Quad(dvec3(0.0), dvec3(2, 0, 0), dvec3(0, 2, 0)), bad };
+  scene.Lights = { PointLight({ 0.5, 0.5, 3 }, 10.0) };
+  scene.Ambient = dvec3(1.0);
+  scene.Shadows = true;
+  scene.AOSamples = 4;
+  ReferenceRenderer r;
+  r.SetScene(scene);
+  for (ShadingFrequency f : kAll)
+  {
+    const ReferenceImage img = r.Render(Camera({ 0, -3, 4 }, dvec3(0.0)), 48, 48, f);
+    for (float v : img.RGB)
+    {
+      ASSERT_TRUE(std::isfinite(v));
+      ASSERT_GE(v, 0.0f);
+      ASSERT_LE(v, 1.0f);
+    }
+    EXPECT_GT(img.ShadowRays, 0);
+  }
+  // Embree drops the non-finite triangles, so no primary ray hits them; the GPU pass still
+  // shades their vertices (Vertex frequency): the visibility of such a point is finite, in
+  // [0, 1], and its rays are counted as skipped.
+  ReferenceRenderer::RayCounts counts;
+  std::vector<float> vis(r.GetVisibilityStride(), -1.0f);
+  r.ComputeVisibility(r.VertexShadePoint(1, 4, false, dvec3(0, 0, 1)), vis.data(), counts);
+  for (float v : vis)
+  {
+    EXPECT_GE(v, 0.0f);
+    EXPECT_LE(v, 1.0f);
+  }
+  EXPECT_GT(counts.Skipped, 0);
+}

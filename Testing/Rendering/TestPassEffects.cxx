@@ -6,6 +6,7 @@
 
 #include "vtkCubeSource.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPoints.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSphereSource.h"
@@ -312,4 +313,39 @@ TEST(Effects, FalloffFigureFollowsInverseSquare)
     std::sqrt(std::pow(h * intensity / 0.15, 2.0 / 3.0) - h * h), worst);
   EXPECT_GT(checked, 200);
   EXPECT_EQ(bad, 0);
+}
+
+// A mesh with a NaN point among lit, shadowed geometry: nothing aborts (Debian's Embree would on
+// a NaN ray), the rays of the non-finite points are counted as skipped, and the rest of the image
+// still has its shadows.
+TEST(Effects, NonFinitePointsAreSkippedNotTraced)
+{
+  for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
+  {
+    Scene scene(96, 96);
+    GroundAndBox g;
+    AddGroundAndBox(scene, g, 16);
+    vtkSmartPointer<vtkPolyData> bad = MakeSquare(glm::dvec3(0.0, 0.0, 1.5), 0.3, 1.0, 2);
+    bad->GetPoints()->SetPoint(4, std::nan(""), 0.0, 1.5);
+    scene.Renderer->AddActor(MakeActor(bad));
+    scene.Renderer->SetAmbient(0.5, 0.5, 0.5);
+    g.Ground->GetProperty()->SetAmbient(0.2);
+    scene.Renderer->UseShadowsOn();
+    scene.Pass->SetAmbientOcclusionSamples(4);
+    scene.LookAt(glm::dvec3(0.0, -6.0, 6.0), glm::dvec3(0.0));
+    scene.AddLight(glm::dvec3(5.0, 0.0, 1.2), true, 30.0);
+    scene.Pass->SetFrequency(f);
+    const Image img = scene.Render();
+    EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+    if (f == vtkBlinnPhongPass::VERTEX)
+    {
+      EXPECT_GT(scene.Pass->GetNumberOfSkippedRaysLastFrame(), 0);
+    }
+    long lit = 0;
+    for (size_t k = 0; k < img.RGBA.size(); k += 4)
+    {
+      lit += img.RGBA[k] > 40 ? 1 : 0;
+    }
+    EXPECT_GT(lit, 500) << vtkBlinnPhongPass::GetFrequencyAsString(f);
+  }
 }
