@@ -5,6 +5,15 @@ target_link_libraries(vtkshading-bench-normals PRIVATE vtkShading::Shading vtksh
 add_test(NAME BenchVertexNormalsSmoke COMMAND vtkshading-bench-normals --quick)
 set_tests_properties(BenchVertexNormalsSmoke PROPERTIES LABELS "bench")
 
+# Rays per second of the shadow stage (ReferenceRenderer::ComputeVisibility, as
+# vtkBlinnPhongPass runs it) against raw Embree rtcOccluded1M / rtcOccluded1 on the same rays.
+# It links Embree itself for the raw traces (the module links it privately).
+add_executable(vtkshading-bench-rays BenchShadowRays.cxx)
+target_link_libraries(vtkshading-bench-rays PRIVATE vtkShading::Shading vtkshading_testcommon
+  embree VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY)
+add_test(NAME BenchShadowRaysSmoke COMMAND vtkshading-bench-rays --quick)
+set_tests_properties(BenchShadowRaysSmoke PROPERTIES LABELS "bench")
+
 # Frame time of vtkBlinnPhongPass against stock VTK shading (renders: run under `xvfb-run -a`).
 # Built with the rendering tests, linked like them (not InteractionStyle, see
 # Testing/Rendering/CMakeLists.txt). option() here as Testing/ adds this directory first.
