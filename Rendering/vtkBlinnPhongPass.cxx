@@ -706,6 +706,35 @@ const char* vtkBlinnPhongPass::GetShaderVariantKey()
   return this->Internal->VariantKey.c_str();
 }
 
+namespace
+{
+// Shading points go to the tracer in blocks (their rays are traced with rtcOccluded1M).
+struct VisibilityBatch
+{
+  const vtkShadingCore::ReferenceRenderer& Tracer;
+  vtkShadingCore::ReferenceRenderer::RayCounts Counts;
+  std::vector<vtkShadingCore::ReferenceRenderer::ShadePoint> Points;
+  std::vector<float*> Out;
+  static constexpr size_t Size = 256;
+  void Add(const vtkShadingCore::ReferenceRenderer::ShadePoint& sp, float* out)
+  {
+    this->Points.push_back(sp);
+    this->Out.push_back(out);
+    if (this->Points.size() == Size)
+    {
+      this->Flush();
+    }
+  }
+  void Flush()
+  {
+    this->Tracer.ComputeVisibility(
+      this->Points.data(), this->Out.data(), this->Points.size(), this->Counts);
+    this->Points.clear();
+    this->Out.clear();
+  }
+};
+}
+
 //------------------------------------------------------------------------------
 void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
 {
@@ -831,10 +860,12 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   in.Values.assign(std::max<size_t>(values, 1), 1.0f);
   float* out = in.Values.data();
 
+  using ShadePoint = vtkShadingCore::ReferenceRenderer::ShadePoint;
   if (this->Frequency == FRAGMENT)
   {
     // Primary rays through the pixel centres of the viewport (the inverse of the camera's
-    // composite projection, so perspective, parallel and off-axis cameras all work).
+    // composite projection, so perspective, parallel and off-axis cameras all work), a row at a
+    // time.
     const int w = in.Viewport[2], h = in.Viewport[3];
     vtkNew<vtkMatrix4x4> inv;
     inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
@@ -844,9 +875,15 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
     vtkSMPTools::For(0, h,
       [&](vtkIdType j0, vtkIdType j1)
       {
-        vtkShadingCore::ReferenceRenderer::RayCounts c;
+        VisibilityBatch batch{ tracer, {}, {}, {} };
+        std::vector<glm::dvec3> origins(w), directions(w);
+        std::vector<uint64_t> keys(w);
+        std::vector<ShadePoint> points(w);
+        std::vector<unsigned char> hit(w);
         for (vtkIdType j = j0; j < j1; ++j)
         {
+          size_t n = 0;
+          std::vector<int> column(w);
           for (int i = 0; i < w; ++i)
           {
             const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
@@ -855,24 +892,31 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
             inv->MultiplyPoint(pf, b);
             const glm::dvec3 na = glm::dvec3(a[0], a[1], a[2]) / a[3];
             const glm::dvec3 fb = glm::dvec3(b[0], b[1], b[2]) / b[3];
-            const glm::dvec3 org = parallel ? na : eye;
             const glm::dvec3 d = fb - na;
             const double len = glm::length(d);
             if (!(len > 0.0) || !std::isfinite(len))
             {
-              ++c.Skipped;
+              ++batch.Counts.Skipped;
               continue;
             }
-            const size_t pix = static_cast<size_t>(j) * w + i;
-            vtkShadingCore::ReferenceRenderer::ShadePoint sp;
-            if (tracer.FragmentShadePoint(org, d / len,
-                  static_cast<uint64_t>(pix) | (uint64_t(1) << 63), org, sp, nullptr, c))
+            origins[n] = parallel ? na : eye;
+            directions[n] = d / len;
+            keys[n] = static_cast<uint64_t>(static_cast<size_t>(j) * w + i) | (uint64_t(1) << 63);
+            column[n] = i;
+            ++n;
+          }
+          tracer.FragmentShadePoints(origins.data(), directions.data(), keys.data(), n,
+            points.data(), hit.data(), batch.Counts);
+          for (size_t k = 0; k < n; ++k)
+          {
+            if (hit[k])
             {
-              tracer.ComputeVisibility(sp, out + pix * stride, c);
+              batch.Add(points[k], out + (static_cast<size_t>(j) * w + column[k]) * stride);
             }
           }
         }
-        addCounts(c);
+        batch.Flush();
+        addCounts(batch.Counts);
       });
   }
   else
@@ -889,13 +933,14 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
         vtkSMPTools::For(first, last,
           [&](vtkIdType t0, vtkIdType t1)
           {
-            vtkShadingCore::ReferenceRenderer::RayCounts c;
+            VisibilityBatch batch{ tracer, {}, {}, {} };
             for (vtkIdType t = t0; t < t1; ++t)
             {
-              tracer.ComputeVisibility(tracer.FaceShadePoint(static_cast<int32_t>(t), eye),
-                base + (t - first) * stride, c);
+              batch.Add(
+                tracer.FaceShadePoint(static_cast<int32_t>(t), eye), base + (t - first) * stride);
             }
-            addCounts(c);
+            batch.Flush();
+            addCounts(batch.Counts);
           });
       }
       else
@@ -907,7 +952,7 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
         std::vector<glm::dvec3> fallback(static_cast<size_t>(npts), glm::dvec3(0.0, 0.0, 1.0));
         for (int32_t t = first; t < last; ++t)
         {
-          const vtkShadingCore::ReferenceRenderer::ShadePoint f = tracer.FaceShadePoint(t, eye);
+          const ShadePoint f = tracer.FaceShadePoint(t, eye);
           const bool back = glm::dot(f.N, f.Ng) < 0.0;
           for (uint32_t v : tracer.TriangleVertices(t))
           {
@@ -921,20 +966,21 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
         vtkSMPTools::For(0, npts,
           [&](vtkIdType v0, vtkIdType v1)
           {
-            vtkShadingCore::ReferenceRenderer::RayCounts c;
+            VisibilityBatch batch{ tracer, {}, {}, {} };
             for (vtkIdType v = v0; v < v1; ++v)
             {
               for (int side = 0; side < 2; ++side)
               {
                 if (sides[v] & (1 << side))
                 {
-                  tracer.ComputeVisibility(
+                  batch.Add(
                     tracer.VertexShadePoint(mesh, static_cast<uint32_t>(v), side == 1, fallback[v]),
-                    base + (2 * v + side) * stride, c);
+                    base + (2 * v + side) * stride);
                 }
               }
             }
-            addCounts(c);
+            batch.Flush();
+            addCounts(batch.Counts);
           });
       }
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -145,36 +146,24 @@ bool FiniteVec(const glm::dvec3& v)
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// One occlusion query; false when the segment is blocked. Non-finite rays are not traced (they
-// count as unblocked, in `skipped`).
-bool Unoccluded(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, double tfar,
-  long long& rays, long long& skipped)
+// The float next to f towards +inf (up) or -inf (std::nextafter without the library call).
+inline float NextFloat(float f, bool up)
 {
-  RTCRay ray;
-  ray.org_x = static_cast<float>(org.x);
-  ray.org_y = static_cast<float>(org.y);
-  ray.org_z = static_cast<float>(org.z);
-  ray.dir_x = static_cast<float>(dir.x);
-  ray.dir_y = static_cast<float>(dir.y);
-  ray.dir_z = static_cast<float>(dir.z);
-  ray.tnear = 0.0f;
-  ray.tfar = tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
-  ray.time = 0.0f;
-  ray.mask = 0xFFFFFFFFu;
-  ray.id = 0;
-  ray.flags = 0;
-  if (!(std::isfinite(ray.org_x) && std::isfinite(ray.org_y) && std::isfinite(ray.org_z) &&
-        std::isfinite(ray.dir_x) && std::isfinite(ray.dir_y) && std::isfinite(ray.dir_z)) ||
-    !(ray.tfar >= 0.0f))
+  if (!(f == f) ||
+    f == (up ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity()))
   {
-    ++skipped;
-    return true;
+    return f;
   }
-  ++rays;
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  rtcOccluded1(scene, &ctx, &ray);
-  return ray.tfar >= 0.0f; // Embree sets tfar to -inf on a hit
+  if (f == 0.0f)
+  {
+    return up ? std::numeric_limits<float>::denorm_min()
+              : -std::numeric_limits<float>::denorm_min();
+  }
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits = (f > 0.0f) == up ? bits + 1 : bits - 1;
+  std::memcpy(&f, &bits, sizeof bits);
+  return f;
 }
 
 // Moves a point (re-centred frame, double) off the surface along the geometric normal ng by its
@@ -194,13 +183,9 @@ glm::dvec3 OffsetOrigin(
   for (int k = 0; k < 3; ++k)
   {
     float f = static_cast<float>(po[k]);
-    if (offset[k] > 0.0)
+    if (offset[k] != 0.0)
     {
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    }
-    else if (offset[k] < 0.0)
-    {
-      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+      f = NextFloat(f, offset[k] > 0.0);
     }
     out[k] = f;
   }
@@ -229,20 +214,34 @@ double HashUnit(uint64_t x)
 }
 }
 
-// Visibility of each light and the unoccluded ambient fraction at one shading point.
-struct ShadingVisibility
+// The occlusion rays of one shading point, in order: one towards each light that casts a shadow
+// and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, slot, blocked)` gets
+// each finite ray (re-centred frame): `slot` is the light's index, or -1 for AO, and `blocked`
+// the light's factor when the ray is occluded. Non-finite rays are counted in `skipped` and not
+// emitted (their point stays unshadowed).
+template <typename Emit>
+void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm::dvec3& pWorld,
+  const glm::dvec3& pLocal, const glm::dvec3& err, const glm::dvec3& ng, const glm::dvec3& n,
+  uint64_t pointKey, long long& skipped, Emit&& emit)
 {
-  std::vector<double> Lights;
-  double Ambient = 1.0;
-};
-
-static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double aoDistance,
-  const glm::dvec3& pWorld, const glm::dvec3& pLocal, const glm::dvec3& err, const glm::dvec3& ng,
-  const glm::dvec3& n, uint64_t pointKey, ShadingVisibility& vis,
-  ReferenceRenderer::RayCounts& counts)
-{
-  vis.Lights.assign(scene.Lights.size(), 1.0);
-  vis.Ambient = 1.0;
+  auto finite = [](const glm::dvec3& v)
+  {
+    const float x = static_cast<float>(v.x), y = static_cast<float>(v.y),
+                z = static_cast<float>(v.z);
+    return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+  };
+  auto send = [&](
+                const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot, float blocked)
+  {
+    const float tf =
+      tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+    if (!finite(org) || !finite(dir) || !(tf >= 0.0f))
+    {
+      ++skipped;
+      return;
+    }
+    emit(org, dir, tf, slot, blocked);
+  };
   if (scene.Shadows)
   {
     for (size_t li = 0; li < scene.Lights.size(); ++li)
@@ -260,11 +259,8 @@ static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double 
       {
         tfar = glm::length(light.Position - pWorld) * (1.0 - 1e-7);
       }
-      const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, l);
-      if (!Unoccluded(rtc, org, l, tfar, counts.Shadow, counts.Skipped))
-      {
-        vis.Lights[li] = 1.0 - std::min(1.0, light.ShadowAttenuation);
-      }
+      send(OffsetOrigin(pLocal, err, ng, l), l, tfar, static_cast<int>(li),
+        static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)));
     }
   }
   if (scene.AOSamples > 0 && scene.Terms.Ambient)
@@ -274,7 +270,6 @@ static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double 
     const glm::dvec3 tu = glm::normalize(glm::cross(t0, n));
     const glm::dvec3 tv = glm::cross(n, tu);
     const double r1 = HashUnit(pointKey * 2 + 1), r2 = HashUnit(pointKey * 2 + 2);
-    int open = 0;
     for (int s = 0; s < scene.AOSamples; ++s)
     {
       double u = (s + 0.5) / scene.AOSamples + r1,
@@ -285,10 +280,8 @@ static void ComputeVisibility(RTCScene rtc, const ReferenceScene& scene, double 
       const double r = std::sqrt(u), phi = 2.0 * 3.14159265358979323846 * v;
       const glm::dvec3 w =
         r * std::cos(phi) * tu + r * std::sin(phi) * tv + std::sqrt(std::max(0.0, 1.0 - u)) * n;
-      const glm::dvec3 org = OffsetOrigin(pLocal, err, ng, w);
-      open += Unoccluded(rtc, org, w, aoDistance, counts.AO, counts.Skipped) ? 1 : 0;
+      send(OffsetOrigin(pLocal, err, ng, w), w, aoDistance, -1, 1.0f);
     }
-    vis.Ambient = static_cast<double>(open) / scene.AOSamples;
   }
 }
 
@@ -305,14 +298,6 @@ static glm::dvec3 ErrorBound(const glm::dvec3 q[3], const double b[3])
   return 4.0 * eps * mag + 2.0 * eps * glm::abs(sum);
 }
 
-namespace
-{
-bool NeedsVisibility(const ReferenceScene& sc)
-{
-  return sc.Shadows || (sc.AOSamples > 0 && sc.Terms.Ambient);
-}
-}
-
 glm::dvec3 ReferenceRenderer::Shade(
   const ShadePoint& sp, const glm::dvec3& eye, ReferenceImage& img) const
 {
@@ -320,18 +305,32 @@ glm::dvec3 ReferenceRenderer::Shade(
   const ReferenceScene& sc = in.Data;
   const ReferenceMesh& m = sc.Meshes[sp.Mesh];
   Visibility v;
-  ShadingVisibility sv;
-  if (NeedsVisibility(sc))
+  std::vector<double> lights;
+  const int stride = this->GetVisibilityStride();
+  if (stride > 0)
   {
-    const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
+    float values[64];
+    std::vector<float> many;
+    float* out = values;
+    if (stride > 64)
+    {
+      many.resize(stride);
+      out = many.data();
+    }
     RayCounts counts;
-    vtkShadingCore::ComputeVisibility(
-      in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, counts);
+    this->ComputeVisibility(&sp, &out, 1, counts);
     img.ShadowRays += counts.Shadow;
     img.AORays += counts.AO;
     img.SkippedRays += counts.Skipped;
-    v.Lights = sv.Lights.data();
-    v.Ambient = sv.Ambient;
+    if (sc.Shadows)
+    {
+      lights.assign(out, out + sc.Lights.size());
+      v.Lights = lights.data();
+    }
+    if (sc.AOSamples > 0 && sc.Terms.Ambient)
+    {
+      v.Ambient = out[stride - 1];
+    }
   }
   return BlinnPhong(
     sp.P, sp.N, eye, m.Material, sc.Lights, sc.Ambient, sc.Terms, sc.MinDistance, v);
@@ -359,28 +358,118 @@ int ReferenceRenderer::GetVisibilityStride() const
 
 void ReferenceRenderer::ComputeVisibility(const ShadePoint& sp, float* out, RayCounts& counts) const
 {
+  this->ComputeVisibility(&sp, &out, 1, counts);
+}
+
+void ReferenceRenderer::ComputeVisibility(
+  const ShadePoint* points, float* const* out, size_t n, RayCounts& counts) const
+{
   const Internals& in = *this->Internal;
   const ReferenceScene& sc = in.Data;
-  if (!in.Scene || !NeedsVisibility(sc))
+  const int stride = this->GetVisibilityStride();
+  if (!in.Scene || stride == 0 || n == 0)
   {
     return;
   }
+  const bool ao = sc.AOSamples > 0 && sc.Terms.Ambient;
   const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
-  ShadingVisibility sv;
-  vtkShadingCore::ComputeVisibility(
-    in.Scene, sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key, sv, counts);
-  int k = 0;
-  if (sc.Shadows)
+  // Every ray of the batch, then one rtcOccluded1M per chunk: Embree traces them in packets.
+  struct Target
   {
-    for (double v : sv.Lights)
+    uint32_t Point;
+    int32_t Slot; // light index, -1 for AO
+    float Blocked;
+  };
+  std::vector<RTCRay> rays;
+  std::vector<Target> targets;
+  rays.reserve(n * (sc.Shadows ? sc.Lights.size() : 0) + n * (ao ? sc.AOSamples : 0));
+  targets.reserve(rays.capacity());
+  for (size_t i = 0; i < n; ++i)
+  {
+    std::fill(out[i], out[i] + stride, 1.0f);
+    const ShadePoint& sp = points[i];
+    EmitOcclusionRays(sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key,
+      counts.Skipped,
+      [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, int slot, float blocked)
+      {
+        RTCRay ray;
+        ray.org_x = static_cast<float>(org.x);
+        ray.org_y = static_cast<float>(org.y);
+        ray.org_z = static_cast<float>(org.z);
+        ray.dir_x = static_cast<float>(dir.x);
+        ray.dir_y = static_cast<float>(dir.y);
+        ray.dir_z = static_cast<float>(dir.z);
+        ray.tnear = 0.0f;
+        ray.tfar = tfar;
+        ray.time = 0.0f;
+        ray.mask = 0xFFFFFFFFu;
+        ray.id = 0;
+        ray.flags = 0;
+        rays.push_back(ray);
+        targets.push_back({ static_cast<uint32_t>(i), slot, blocked });
+      });
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  constexpr size_t chunk = 256;
+  for (size_t b = 0; b < rays.size(); b += chunk)
+  {
+    rtcOccluded1M(in.Scene, &ctx, rays.data() + b,
+      static_cast<unsigned int>(std::min(chunk, rays.size() - b)), sizeof(RTCRay));
+  }
+  std::vector<uint32_t> open(ao ? n : 0, 0);
+  for (size_t r = 0; r < rays.size(); ++r)
+  {
+    const Target& t = targets[r];
+    const bool occluded = !(rays[r].tfar >= 0.0f); // Embree sets tfar to -inf on a hit
+    if (t.Slot >= 0)
     {
-      out[k++] = static_cast<float>(v);
+      ++counts.Shadow;
+      if (occluded)
+      {
+        out[t.Point][t.Slot] = t.Blocked;
+      }
+    }
+    else
+    {
+      ++counts.AO;
+      open[t.Point] += occluded ? 0 : 1;
     }
   }
-  if (sc.AOSamples > 0 && sc.Terms.Ambient)
+  if (ao)
   {
-    out[k] = static_cast<float>(sv.Ambient);
+    for (size_t i = 0; i < n; ++i)
+    {
+      out[i][stride - 1] = static_cast<float>(static_cast<double>(open[i]) / sc.AOSamples);
+    }
   }
+}
+
+void ReferenceRenderer::OcclusionRays(
+  const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceScene& sc = in.Data;
+  const double aoDistance = sc.AODistance > 0.0 ? sc.AODistance : 0.1 * in.Diagonal;
+  EmitOcclusionRays(sc, aoDistance, sp.P, sp.P - in.Center, sp.Error, sp.Ng, sp.N, sp.Key,
+    counts.Skipped,
+    [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, int slot, float)
+    {
+      OcclusionRay r;
+      for (int k = 0; k < 3; ++k)
+      {
+        r.Origin[k] = static_cast<float>(org[k]);
+        r.Direction[k] = static_cast<float>(dir[k]);
+      }
+      r.TFar = tfar;
+      r.Slot = slot;
+      rays.push_back(r);
+    });
+}
+
+glm::dvec3 ReferenceRenderer::GetCenter() const
+{
+  return this->Internal->Center;
 }
 
 int32_t ReferenceRenderer::GetNumberOfTriangles() const
@@ -653,6 +742,74 @@ ReferenceImage ReferenceRenderer::Render(
     }
   }
   return img;
+}
+
+void ReferenceRenderer::FragmentShadePoints(const glm::dvec3* origins, const glm::dvec3* directions,
+  const uint64_t* keys, size_t n, ShadePoint* points, unsigned char* hit, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  std::fill(hit, hit + n, 0);
+  if (!in.Scene || n == 0)
+  {
+    return;
+  }
+  std::vector<RTCRayHit> rays;
+  std::vector<uint32_t> index;
+  rays.reserve(n);
+  index.reserve(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const glm::dvec3 org = origins[i] - in.Center;
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(org.x);
+    rh.ray.org_y = static_cast<float>(org.y);
+    rh.ray.org_z = static_cast<float>(org.z);
+    rh.ray.dir_x = static_cast<float>(directions[i].x);
+    rh.ray.dir_y = static_cast<float>(directions[i].y);
+    rh.ray.dir_z = static_cast<float>(directions[i].z);
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    if (!(std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) &&
+          std::isfinite(rh.ray.org_z) && std::isfinite(rh.ray.dir_x) &&
+          std::isfinite(rh.ray.dir_y) && std::isfinite(rh.ray.dir_z)) ||
+      !(rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f))
+    {
+      ++counts.Skipped;
+      continue;
+    }
+    rays.push_back(rh);
+    index.push_back(static_cast<uint32_t>(i));
+  }
+  counts.Primary += static_cast<long long>(rays.size());
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  constexpr size_t chunk = 256;
+  for (size_t b = 0; b < rays.size(); b += chunk)
+  {
+    rtcIntersect1M(in.Scene, &ctx, rays.data() + b,
+      static_cast<unsigned int>(std::min(chunk, rays.size() - b)), sizeof(RTCRayHit));
+  }
+  for (size_t r = 0; r < rays.size(); ++r)
+  {
+    const RTCRayHit& rh = rays[r];
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    {
+      continue;
+    }
+    const size_t i = index[r];
+    const int32_t mesh = static_cast<int32_t>(rh.hit.geomID);
+    const ReferenceMesh& m = in.Data.Meshes[mesh];
+    const double b[3] = { 1.0 - double(rh.hit.u) - double(rh.hit.v), rh.hit.u, rh.hit.v };
+    points[i] =
+      FragmentPoint(m, mesh, m.Triangles[rh.hit.primID], b, in.Center, origins[i], keys[i]);
+    hit[i] = 1;
+  }
 }
 
 } // namespace vtkShadingCore

@@ -174,6 +174,14 @@ public:
   void ComputeVisibility(const ShadePoint& sp, float* out, RayCounts& counts) const;
 
   /**
+   * The same for `n` points at once, point i's values into out[i]: all their rays are built
+   * first, then traced with rtcOccluded1M (Embree's stream query, several times faster than one
+   * ray at a time). Thread-safe; call it on blocks of a few hundred points per thread.
+   */
+  void ComputeVisibility(
+    const ShadePoint* points, float* const* out, size_t n, RayCounts& counts) const;
+
+  /**
    * The shading points of Render() at each frequency, for renderers that shade elsewhere (the
    * GPU pass) but need the same visibility:
    * - Face: triangle `global` (in the concatenated list) at its centroid, its face normal turned
@@ -189,6 +197,34 @@ public:
     int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const;
   bool FragmentShadePoint(const glm::dvec3& origin, const glm::dvec3& direction, uint64_t key,
     const glm::dvec3& eye, ShadePoint& sp, int32_t* globalTriangle, RayCounts& counts) const;
+
+  /// One occlusion ray as ComputeVisibility casts it (re-centred frame, see GetCenter()).
+  struct OcclusionRay
+  {
+    float Origin[3];
+    float Direction[3];
+    float TFar;
+    int32_t Slot; ///< the light's index, -1 for an AO ray
+  };
+
+  /**
+   * Appends the finite occlusion rays of one shading point, in ComputeVisibility's order (the
+   * lights, then AO), for benchmarks and tests that trace them elsewhere; non-finite ones are
+   * counted in counts.Skipped.
+   */
+  void OcclusionRays(
+    const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const;
+
+  /// The point world coordinates are re-centred on (the bounding-box centre of the scene).
+  glm::dvec3 GetCenter() const;
+
+  /**
+   * FragmentShadePoint for `n` rays at once (rtcIntersect1M), each with its origin as the eye:
+   * hit[i] is 1 where ray i hit and points[i] is then its shading point.
+   */
+  void FragmentShadePoints(const glm::dvec3* origins, const glm::dvec3* directions,
+    const uint64_t* keys, size_t n, ShadePoint* points, unsigned char* hit,
+    RayCounts& counts) const;
 
   /// Triangles in the concatenated list, the first one of each mesh, and a triangle's vertex
   /// ids (in its mesh).

@@ -13,11 +13,13 @@
  * Figures (medians of repeated runs):
  *   - BVH build: ReferenceRenderer::SetScene (and, for context, a plain Embree scene of the
  *     same float vertices at the same build quality);
- *   - stage: ComputeVisibility over all shading points, shadow rays from its RayCounts;
- *   - raw rtcOccluded1M: the same occlusion rays (rebuilt here with the renderer's math: the
- *     error-bound origin offset and the tfar of positional lights), precomputed as RTCRay arrays
- *     and traced in chunks of M rays in vtkSMPTools::For, on a plain Embree scene of the same
- *     re-centred vertices; with the incoherent (default) and the coherent context flag;
+ *   - primary rays: FragmentShadePoints a row at a time (rtcIntersect1M), as the pass;
+ *   - stage: the batched ComputeVisibility over all shading points, blocks of M points per call
+ *     (their rays traced with rtcOccluded1M), as the pass; and one point per call, for context;
+ *   - raw rtcOccluded1M: the same occlusion rays (from ReferenceRenderer::OcclusionRays),
+ *     precomputed as RTCRay arrays and traced in chunks of M rays in vtkSMPTools::For, on a plain
+ *     Embree scene of the same re-centred vertices; with the incoherent (default) and the
+ *     coherent context flag;
  *   - raw rtcOccluded1: the same precomputed rays one at a time, in the same loop shape.
  * The variants run round-robin, once each per round (medians over the rounds), so that the
  * load of a shared machine weighs on them alike. The stage and the raw traces must agree on the
@@ -129,24 +131,6 @@ vtkShadingCore::ReferenceMesh ToMesh(vtkPolyData* pd, const glm::dvec3& diffuse)
   return m;
 }
 
-// The bounding-box centre of all finite points, as ReferenceRenderer::SetScene re-centres.
-glm::dvec3 SceneCenter(const vtkShadingCore::ReferenceScene& scene)
-{
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
-  for (const vtkShadingCore::ReferenceMesh& m : scene.Meshes)
-  {
-    for (const glm::dvec3& p : m.Points)
-    {
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-    }
-  }
-  return lo.x <= hi.x ? 0.5 * (lo + hi) : glm::dvec3(0.0);
-}
-
 // A plain Embree scene of the same re-centred float vertices, at the renderer's build quality.
 RTCScene BuildRawScene(
   RTCDevice device, const vtkShadingCore::ReferenceScene& scene, const glm::dvec3& center)
@@ -184,85 +168,6 @@ RTCScene BuildRawScene(
   }
   rtcCommitScene(rtc);
   return rtc;
-}
-
-// The renderer's shadow-ray origin (vtkShadingReference.cxx): the point, re-centred, moved along
-// the geometric normal by its error bound to the side of `w`, rounded to float away from the
-// surface.
-glm::dvec3 OffsetOrigin(
-  const glm::dvec3& p, const glm::dvec3& err, const glm::dvec3& ng, const glm::dvec3& w)
-{
-  const double d = std::fabs(ng.x) * err.x + std::fabs(ng.y) * err.y + std::fabs(ng.z) * err.z;
-  glm::dvec3 offset = d * ng;
-  if (glm::dot(w, ng) < 0.0)
-  {
-    offset = -offset;
-  }
-  const glm::dvec3 po = p + offset;
-  glm::dvec3 out;
-  for (int k = 0; k < 3; ++k)
-  {
-    float f = static_cast<float>(po[k]);
-    if (offset[k] > 0.0)
-    {
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    }
-    else if (offset[k] < 0.0)
-    {
-      f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    }
-    out[k] = f;
-  }
-  return out;
-}
-
-// The shadow rays ComputeVisibility casts from one point, in its order (light by light), with
-// the light each one tests. Non-finite rays are left out, as the renderer skips them.
-void AppendShadowRays(const vtkShadingCore::ReferenceScene& scene, const glm::dvec3& center,
-  const ReferenceRenderer::ShadePoint& sp, size_t point, std::vector<RTCRay>& rays,
-  std::vector<size_t>& slots, size_t stride, long long& skipped)
-{
-  const glm::dvec3 pLocal = sp.P - center;
-  for (size_t li = 0; li < scene.Lights.size(); ++li)
-  {
-    const vtkShadingCore::BlinnPhongLight& light = scene.Lights[li];
-    glm::dvec3 l;
-    double atten;
-    if (!(light.ShadowAttenuation > 0.0) ||
-      !vtkShadingCore::LightGeometry(light, sp.P, scene.MinDistance, l, atten) ||
-      !(glm::dot(sp.N, l) > 0.0))
-    {
-      continue;
-    }
-    double tfar = std::numeric_limits<double>::infinity();
-    if (light.Positional)
-    {
-      tfar = glm::length(light.Position - sp.P) * (1.0 - 1e-7);
-    }
-    const glm::dvec3 org = OffsetOrigin(pLocal, sp.Error, sp.Ng, l);
-    RTCRay ray;
-    ray.org_x = static_cast<float>(org.x);
-    ray.org_y = static_cast<float>(org.y);
-    ray.org_z = static_cast<float>(org.z);
-    ray.dir_x = static_cast<float>(l.x);
-    ray.dir_y = static_cast<float>(l.y);
-    ray.dir_z = static_cast<float>(l.z);
-    ray.tnear = 0.0f;
-    ray.tfar = tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
-    ray.time = 0.0f;
-    ray.mask = 0xFFFFFFFFu;
-    ray.id = static_cast<unsigned>(rays.size());
-    ray.flags = 0;
-    if (!(std::isfinite(ray.org_x) && std::isfinite(ray.org_y) && std::isfinite(ray.org_z) &&
-          std::isfinite(ray.dir_x) && std::isfinite(ray.dir_y) && std::isfinite(ray.dir_z)) ||
-      !(ray.tfar >= 0.0f))
-    {
-      ++skipped;
-      continue;
-    }
-    rays.push_back(ray);
-    slots.push_back(point * stride + li);
-  }
 }
 
 struct RawResult
@@ -326,67 +231,6 @@ RawResult TraceRaw(RTCScene rtc, std::vector<RTCRay>& rays, const std::vector<fl
   return result;
 }
 
-// For context: the stage's rays rebuilt per point inside the timed loop (the renderer's math,
-// no heap allocation) and traced with rtcOccluded1 one by one, or (`stream`) gathered per
-// thread and traced with rtcOccluded1M `chunk` at a time. One timed run.
-RawResult TraceRebuilt(RTCScene rtc, const vtkShadingCore::ReferenceScene& scene,
-  const glm::dvec3& center, const std::vector<ReferenceRenderer::ShadePoint>& points, int chunk,
-  bool stream)
-{
-  std::atomic<long long> occluded(0);
-  RawResult result;
-  {
-    result.Ms = TimeMs(
-      [&]
-      {
-        vtkSMPTools::For(0, static_cast<vtkIdType>(points.size()),
-          [&](vtkIdType p0, vtkIdType p1)
-          {
-            RTCIntersectContext ctx;
-            rtcInitIntersectContext(&ctx);
-            std::vector<RTCRay> buffer;
-            std::vector<size_t> slots;
-            buffer.reserve(chunk + scene.Lights.size());
-            slots.reserve(chunk + scene.Lights.size());
-            long long skipped = 0, blocked = 0;
-            auto flush = [&]
-            {
-              if (stream)
-              {
-                rtcOccluded1M(
-                  rtc, &ctx, buffer.data(), static_cast<unsigned>(buffer.size()), sizeof(RTCRay));
-              }
-              else
-              {
-                for (RTCRay& ray : buffer)
-                {
-                  rtcOccluded1(rtc, &ctx, &ray);
-                }
-              }
-              for (const RTCRay& ray : buffer)
-              {
-                blocked += ray.tfar >= 0.0f ? 0 : 1;
-              }
-              buffer.clear();
-              slots.clear();
-            };
-            for (vtkIdType p = p0; p < p1; ++p)
-            {
-              AppendShadowRays(scene, center, points[p], static_cast<size_t>(p), buffer, slots,
-                scene.Lights.size(), skipped);
-              if (!stream || static_cast<int>(buffer.size()) >= chunk)
-              {
-                flush();
-              }
-            }
-            flush();
-            occluded += blocked;
-          });
-      });
-  }
-  result.Occluded = occluded;
-  return result;
-}
 }
 
 int main(int argc, char* argv[])
@@ -493,7 +337,7 @@ int main(int argc, char* argv[])
   const int stride = tracer.GetVisibilityStride();
 
   // The raw Embree scene of the same vertices (own device, built the same way).
-  const glm::dvec3 center = SceneCenter(scene);
+  const glm::dvec3 center = tracer.GetCenter();
   RTCDevice device = rtcNewDevice(nullptr);
   if (!device)
   {
@@ -519,6 +363,7 @@ int main(int argc, char* argv[])
   std::vector<ReferenceRenderer::ShadePoint> pixelPoints(static_cast<size_t>(w) * h);
   std::vector<unsigned char> pixelHit(pixelPoints.size(), 0);
   std::atomic<long long> primary(0);
+  // As vtkBlinnPhongPass::TraceVisibility: a row of primary rays at a time (rtcIntersect1M).
   const double primaryMs = TimeMs(
     [&]
     {
@@ -526,20 +371,20 @@ int main(int argc, char* argv[])
         [&](vtkIdType j0, vtkIdType j1)
         {
           ReferenceRenderer::RayCounts c;
+          std::vector<glm::dvec3> origins(w, eye), directions(w);
+          std::vector<uint64_t> keys(w);
           for (vtkIdType j = j0; j < j1; ++j)
           {
             for (int i = 0; i < w; ++i)
             {
               const double x = (2.0 * (i + 0.5) / w - 1.0) * tanHalf;
               const double y = (2.0 * (j + 0.5) / h - 1.0) * tanHalf;
-              const glm::dvec3 dir = glm::normalize(f + x * right + y * up);
-              const size_t pix = static_cast<size_t>(j) * w + i;
-              pixelHit[pix] = tracer.FragmentShadePoint(eye, dir,
-                                static_cast<uint64_t>(pix) | (uint64_t(1) << 63), eye,
-                                pixelPoints[pix], nullptr, c)
-                ? 1
-                : 0;
+              directions[i] = glm::normalize(f + x * right + y * up);
+              keys[i] = static_cast<uint64_t>(static_cast<size_t>(j) * w + i) | (uint64_t(1) << 63);
             }
+            const size_t row = static_cast<size_t>(j) * w;
+            tracer.FragmentShadePoints(origins.data(), directions.data(), keys.data(), w,
+              pixelPoints.data() + row, pixelHit.data() + row, c);
           }
           primary += c.Primary;
         });
@@ -557,26 +402,49 @@ int main(int argc, char* argv[])
   pixelPoints.shrink_to_fit();
   const vtkIdType nPoints = static_cast<vtkIdType>(points.size());
 
-  // The same rays for raw Embree, built once (untimed).
+  // The same rays for raw Embree, built once (untimed) by the renderer itself.
   std::vector<RTCRay> rays;
   std::vector<size_t> slots;
   rays.reserve(points.size() * scene.Lights.size());
   slots.reserve(rays.capacity());
-  long long rawSkipped = 0;
+  ReferenceRenderer::RayCounts rawCounts;
+  std::vector<ReferenceRenderer::OcclusionRay> pointRays;
   for (size_t p = 0; p < points.size(); ++p)
   {
-    AppendShadowRays(scene, center, points[p], p, rays, slots, stride, rawSkipped);
+    pointRays.clear();
+    tracer.OcclusionRays(points[p], pointRays, rawCounts);
+    for (const ReferenceRenderer::OcclusionRay& o : pointRays)
+    {
+      RTCRay ray;
+      ray.org_x = o.Origin[0];
+      ray.org_y = o.Origin[1];
+      ray.org_z = o.Origin[2];
+      ray.dir_x = o.Direction[0];
+      ray.dir_y = o.Direction[1];
+      ray.dir_z = o.Direction[2];
+      ray.tnear = 0.0f;
+      ray.tfar = o.TFar;
+      ray.time = 0.0f;
+      ray.mask = 0xFFFFFFFFu;
+      ray.id = 0;
+      ray.flags = 0;
+      rays.push_back(ray);
+      slots.push_back(p * stride + o.Slot);
+    }
   }
+  const long long rawSkipped = rawCounts.Skipped;
   std::vector<float> tfar0(rays.size());
   for (size_t i = 0; i < rays.size(); ++i)
   {
     tfar0[i] = rays[i].tfar;
   }
 
-  // The shadow stage: ComputeVisibility over the points, as the pass runs it.
+  // The shadow stage: ComputeVisibility over the points, as the pass runs it (blocks of
+  // `chunk` points per call, their rays traced with rtcOccluded1M); and, for context, one point
+  // per call.
   std::vector<float> visibility(points.size() * stride, 1.0f);
   long long stageRays = 0, stageSkipped = 0;
-  auto runStage = [&]
+  auto runStage = [&](size_t block)
   {
     std::atomic<long long> shadow(0), skipped(0);
     std::fill(visibility.begin(), visibility.end(), 1.0f);
@@ -587,9 +455,15 @@ int main(int argc, char* argv[])
           [&](vtkIdType p0, vtkIdType p1)
           {
             ReferenceRenderer::RayCounts c;
-            for (vtkIdType p = p0; p < p1; ++p)
+            std::vector<float*> out(block);
+            for (vtkIdType p = p0; p < p1; p += static_cast<vtkIdType>(block))
             {
-              tracer.ComputeVisibility(points[p], visibility.data() + p * stride, c);
+              const size_t n = std::min<size_t>(block, static_cast<size_t>(p1 - p));
+              for (size_t k = 0; k < n; ++k)
+              {
+                out[k] = visibility.data() + (p + k) * stride;
+              }
+              tracer.ComputeVisibility(points.data() + p, out.data(), n, c);
             }
             shadow += c.Shadow;
             skipped += c.Skipped;
@@ -608,8 +482,7 @@ int main(int argc, char* argv[])
     Raw1M,
     Raw1MCoherent,
     Raw1,
-    Rebuilt1,
-    Rebuilt1M,
+    StagePointByPoint,
     NumberOfVariants
   };
   std::vector<double> times[NumberOfVariants];
@@ -618,16 +491,15 @@ int main(int argc, char* argv[])
   for (int r = 0; r < reps + 1; ++r)
   {
     double ms[NumberOfVariants];
-    ms[Stage] = runStage();
+    ms[StagePointByPoint] = runStage(1);
+    ms[Stage] = runStage(static_cast<size_t>(chunk));
     last[Raw1M] =
       TraceRaw(raw, rays, tfar0, chunk, true, RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, &occluded1M);
     last[Raw1MCoherent] =
       TraceRaw(raw, rays, tfar0, chunk, true, RTC_INTERSECT_CONTEXT_FLAG_COHERENT, nullptr);
     last[Raw1] =
       TraceRaw(raw, rays, tfar0, chunk, false, RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT, nullptr);
-    last[Rebuilt1] = TraceRebuilt(raw, scene, center, points, chunk, false);
-    last[Rebuilt1M] = TraceRebuilt(raw, scene, center, points, chunk, true);
-    for (int v = Raw1M; v < NumberOfVariants; ++v)
+    for (int v = Raw1M; v <= Raw1; ++v)
     {
       ms[v] = last[v].Ms;
     }
@@ -645,13 +517,10 @@ int main(int argc, char* argv[])
   {
     stageOccluded += v == 0.0f ? 1 : 0;
   }
-  RawResult r1M = last[Raw1M], r1MCoherent = last[Raw1MCoherent], r1 = last[Raw1],
-            rebuilt1 = last[Rebuilt1], rebuilt1M = last[Rebuilt1M];
+  RawResult r1M = last[Raw1M], r1MCoherent = last[Raw1MCoherent], r1 = last[Raw1];
   r1M.Ms = Median(times[Raw1M]);
   r1MCoherent.Ms = Median(times[Raw1MCoherent]);
   r1.Ms = Median(times[Raw1]);
-  rebuilt1.Ms = Median(times[Rebuilt1]);
-  rebuilt1M.Ms = Median(times[Rebuilt1M]);
   // Ray by ray: does the stage's visibility of that light agree with the raw trace?
   long long mismatches = 0;
   for (size_t i = 0; i < rays.size(); ++i)
@@ -685,22 +554,22 @@ int main(int argc, char* argv[])
   rowF("BVH build, plain Embree scene (ms)", rawBuildMs, "%.2f");
   rowS("shading points (pixels hit)", std::to_string(points.size()));
   rowS("shadow rays (stage RayCounts)", std::to_string(stageRays));
-  rowS("shadow rays (raw, rebuilt)", std::to_string(nRays));
+  rowS("shadow rays (raw, ReferenceRenderer::OcclusionRays)", std::to_string(nRays));
   rowS("skipped non-finite rays (stage / raw)",
     std::to_string(stageSkipped) + " / " + std::to_string(rawSkipped));
   rowS("occluded rays (stage)", std::to_string(stageOccluded));
   rowS("occluded rays (raw rtcOccluded1M)", std::to_string(r1M.Occluded));
   rowS("occluded rays (raw rtcOccluded1)", std::to_string(r1.Occluded));
   rowS("per-ray disagreements stage vs raw 1M", std::to_string(mismatches));
+  rowF("primary rays Mrays/s (rtcIntersect1M, rows)",
+    primaryMs > 0 ? primary / (primaryMs * 1e3) : 0.0, "%.2f");
   rowF("stage time (ms)", stageMs, "%.2f");
   rowF("stage Mrays/s", stageRate, "%.2f");
   rowF("raw rtcOccluded1M Mrays/s (incoherent)", rate1M, "%.2f");
   rowF("raw rtcOccluded1M Mrays/s (coherent flag)", mrays(nRays, r1MCoherent.Ms), "%.2f");
   rowF("raw rtcOccluded1 Mrays/s", mrays(nRays, r1.Ms), "%.2f");
-  rowF("rebuilt per point + rtcOccluded1 Mrays/s", mrays(nRays, rebuilt1.Ms), "%.2f");
-  rowF("rebuilt per point + rtcOccluded1M Mrays/s", mrays(nRays, rebuilt1M.Ms), "%.2f");
-  rowS("occluded rays (rebuilt 1 / rebuilt 1M)",
-    std::to_string(rebuilt1.Occluded) + " / " + std::to_string(rebuilt1M.Occluded));
+  rowF("stage, one point per call, Mrays/s", mrays(stageRays, Median(times[StagePointByPoint])),
+    "%.2f");
   rowF("stage / raw rtcOccluded1M (%)", rate1M > 0.0 ? 100.0 * stageRate / rate1M : 0.0, "%.1f");
   const double rate1 = mrays(nRays, r1.Ms);
   rowF("stage / raw rtcOccluded1 (%)", rate1 > 0.0 ? 100.0 * stageRate / rate1 : 0.0, "%.1f");
@@ -711,7 +580,7 @@ int main(int argc, char* argv[])
   bool ok = true;
   if (stageRays != nRays)
   {
-    std::fprintf(stderr, "FAIL: the stage traced %lld shadow rays, the rebuilt set has %lld\n",
+    std::fprintf(stderr, "FAIL: the stage traced %lld shadow rays, OcclusionRays gave %lld\n",
       stageRays, nRays);
     ok = false;
   }
