@@ -380,10 +380,13 @@ void ReferenceRenderer::ComputeVisibility(
     int32_t Slot; // light index, -1 for AO
     float Blocked;
   };
-  std::vector<RTCRay> rays;
-  std::vector<Target> targets;
-  rays.reserve(n * (sc.Shadows ? sc.Lights.size() : 0) + n * (ao ? sc.AOSamples : 0));
-  targets.reserve(rays.capacity());
+  // Per-thread buffers, kept between calls (no allocation per block).
+  thread_local std::vector<RTCRay> rays;
+  thread_local std::vector<Target> targets;
+  thread_local std::vector<uint32_t> open;
+  rays.clear();
+  targets.clear();
+  open.assign(ao ? n : 0, 0);
   for (size_t i = 0; i < n; ++i)
   {
     std::fill(out[i], out[i] + stride, 1.0f);
@@ -417,7 +420,6 @@ void ReferenceRenderer::ComputeVisibility(
     rtcOccluded1M(in.Scene, &ctx, rays.data() + b,
       static_cast<unsigned int>(std::min(chunk, rays.size() - b)), sizeof(RTCRay));
   }
-  std::vector<uint32_t> open(ao ? n : 0, 0);
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const Target& t = targets[r];
