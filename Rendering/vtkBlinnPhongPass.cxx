@@ -30,6 +30,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkTransform.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <atomic>
@@ -1005,6 +1006,15 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
     in.Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
   in.Texture->SetContext(win);
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  if (in.Values.size() > static_cast<size_t>(std::max(0, maxTexels)))
+  {
+    vtkErrorMacro(<< "The visibility buffer needs " << in.Values.size()
+                  << " values, more than this OpenGL's buffer textures hold (" << maxTexels
+                  << "); shadows and ambient occlusion are off this frame.");
+    return;
+  }
   if (!in.Buffer->Upload(in.Values, vtkOpenGLBufferObject::TextureBuffer) ||
     !in.Texture->CreateTextureBuffer(
       static_cast<unsigned int>(in.Values.size()), 1, VTK_FLOAT, in.Buffer))
