@@ -146,6 +146,19 @@ bool FiniteVec(const glm::dvec3& v)
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// Hands `rays` to one of Embree's stream queries, `trace(ctx, first, count)`, 256 at a time.
+template <typename Ray, typename Trace>
+void TraceInChunks(std::vector<Ray>& rays, Trace&& trace)
+{
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  constexpr size_t chunk = 256;
+  for (size_t b = 0; b < rays.size(); b += chunk)
+  {
+    trace(&ctx, rays.data() + b, static_cast<unsigned int>(std::min(chunk, rays.size() - b)));
+  }
+}
+
 // The float next to f towards +inf (up) or -inf (std::nextafter without the library call).
 inline float NextFloat(float f, bool up)
 {
@@ -412,14 +425,9 @@ void ReferenceRenderer::ComputeVisibility(
         targets.push_back({ static_cast<uint32_t>(i), slot, blocked });
       });
   }
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  constexpr size_t chunk = 256;
-  for (size_t b = 0; b < rays.size(); b += chunk)
-  {
-    rtcOccluded1M(in.Scene, &ctx, rays.data() + b,
-      static_cast<unsigned int>(std::min(chunk, rays.size() - b)), sizeof(RTCRay));
-  }
+  TraceInChunks(rays,
+    [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
+    { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const Target& t = targets[r];
@@ -789,14 +797,9 @@ void ReferenceRenderer::FragmentShadePoints(const glm::dvec3* origins, const glm
     index.push_back(static_cast<uint32_t>(i));
   }
   counts.Primary += static_cast<long long>(rays.size());
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  constexpr size_t chunk = 256;
-  for (size_t b = 0; b < rays.size(); b += chunk)
-  {
-    rtcIntersect1M(in.Scene, &ctx, rays.data() + b,
-      static_cast<unsigned int>(std::min(chunk, rays.size() - b)), sizeof(RTCRayHit));
-  }
+  TraceInChunks(rays,
+    [&](RTCIntersectContext* ctx, RTCRayHit* first, unsigned int count)
+    { rtcIntersect1M(in.Scene, ctx, first, count, sizeof(RTCRayHit)); });
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const RTCRayHit& rh = rays[r];

@@ -3,15 +3,17 @@
 #ifndef vtkShadingStudy_h
 #define vtkShadingStudy_h
 
+#include "vtkShadingTiming.h" // Testing/Common: NowMs, MedianMs, CPUModel
+
 #include <algorithm>
-#include <chrono>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace vtkShadingStudy
 {
+using vtkShadingTest::MedianMs;
+using vtkShadingTest::NowMs;
 
 enum class StudyMode
 {
@@ -19,27 +21,6 @@ enum class StudyMode
   Quick, ///< the default: under five minutes on a 2-core machine
   Full   ///< adds the finest levels
 };
-
-inline double NowMs()
-{
-  return std::chrono::duration<double, std::milli>(
-    std::chrono::steady_clock::now().time_since_epoch())
-    .count();
-}
-
-/// Median wall time (ms) of `reps` runs of f.
-inline double MedianMs(const std::function<void()>& f, int reps)
-{
-  std::vector<double> t;
-  for (int i = 0; i < reps; ++i)
-  {
-    const double t0 = NowMs();
-    f();
-    t.push_back(NowMs() - t0);
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 /// The shipped bunny (source tree, else the installed copy).
 inline std::string BunnyPath()

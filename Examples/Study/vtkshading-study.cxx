@@ -771,21 +771,6 @@ std::string Fmt(const char* f, double v)
   return b;
 }
 
-std::string CpuModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.compare(0, 10, "model name") == 0)
-    {
-      const size_t c = line.find(':');
-      return c == std::string::npos ? line : line.substr(c + 2);
-    }
-  }
-  return "unknown";
-}
-
 //------------------------------------------------------------------------------------------------
 // Outputs.
 const Row* Find(const std::vector<Row>& rows, const std::string& surface,
@@ -913,6 +898,26 @@ void WriteFigure8(
   WritePNG(win, path);
 }
 
+// One plot of total time against RMSE (log-log safe: both bounded below) for `rows`.
+vtkPlot* AddSeries(
+  vtkChartXY* chart, int type, const std::vector<const Row*>& rows, const std::string& name)
+{
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> x, y;
+  x->SetName("total time (ms)");
+  y->SetName(name.c_str());
+  for (const Row* r : rows)
+  {
+    x->InsertNextValue(std::max(r->TotalMs(), 1e-3));
+    y->InsertNextValue(std::max(r->RMSE, 1e-5));
+  }
+  table->AddColumn(x);
+  table->AddColumn(y);
+  vtkPlot* plot = chart->AddPlot(type);
+  plot->SetInputData(table, 0, 1); // the plot keeps the table
+  return plot;
+}
+
 /// error_vs_time.png: RMSE against total time, log-log, one curve per frequency (sphere, area
 /// weighting), and the Pareto front of every sphere configuration.
 void WritePlot(const std::vector<Row>& rows, const std::string& path)
@@ -930,24 +935,10 @@ void WritePlot(const std::vector<Row>& rows, const std::string& path)
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   const unsigned char colors[3][3] = { { 200, 60, 40 }, { 40, 120, 200 }, { 40, 160, 60 } };
   int k = 0;
-  std::vector<vtkSmartPointer<vtkTable>> keep;
   for (const char* f : { "face", "vertex", "fragment" })
   {
-    const std::vector<const Row*> c = Curve(rows, "sphere", f, WeightingFor(f));
-    auto table = vtkSmartPointer<vtkTable>::New();
-    vtkNew<vtkDoubleArray> x, y;
-    x->SetName("total time (ms)");
-    y->SetName((std::string(f) + " (" + WeightingFor(f) + ")").c_str());
-    for (const Row* r : c)
-    {
-      x->InsertNextValue(std::max(r->TotalMs(), 1e-3));
-      y->InsertNextValue(std::max(r->RMSE, 1e-5));
-    }
-    table->AddColumn(x);
-    table->AddColumn(y);
-    keep.push_back(table);
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(table, 0, 1);
+    vtkPlot* line = AddSeries(chart, vtkChart::LINE, Curve(rows, "sphere", f, WeightingFor(f)),
+      std::string(f) + " (" + WeightingFor(f) + ")");
     line->SetColor(colors[k][0], colors[k][1], colors[k][2], 255);
     line->SetWidth(2.0);
     if (auto* pts = vtkPlotPoints::SafeDownCast(line))
@@ -966,21 +957,8 @@ void WritePlot(const std::vector<Row>& rows, const std::string& path)
       all.push_back(&r);
     }
   }
-  const std::vector<const Row*> front = Pareto(all);
-  auto table = vtkSmartPointer<vtkTable>::New();
-  vtkNew<vtkDoubleArray> x, y;
-  x->SetName("total time (ms)");
-  y->SetName("Pareto front (every GPU sphere configuration)");
-  for (const Row* r : front)
-  {
-    x->InsertNextValue(std::max(r->TotalMs(), 1e-3));
-    y->InsertNextValue(std::max(r->RMSE, 1e-5));
-  }
-  table->AddColumn(x);
-  table->AddColumn(y);
-  keep.push_back(table);
-  vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
-  p->SetInputData(table, 0, 1);
+  vtkPlot* p = AddSeries(
+    chart, vtkChart::POINTS, Pareto(all), "Pareto front (every GPU sphere configuration)");
   p->SetColor(0, 0, 0, 255);
   if (auto* pts = vtkPlotPoints::SafeDownCast(p))
   {
@@ -1607,8 +1585,9 @@ int main(int argc, char* argv[])
      << "- mode: " << modeName << ", " << study.Rows.size() << " configurations, wall time "
      << Fmt("%.0f", wallS) << " s (" << date << ")\n"
      << "- OpenGL renderer: " << glRenderer << "\n"
-     << "- CPU: " << CpuModel() << " (" << vtkSMPTools::GetEstimatedNumberOfThreads()
-     << " threads, SMP " << vtkSMPTools::GetBackend() << ")\n"
+     << "- CPU: " << vtkShadingTest::CPUModel() << " ("
+     << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads, SMP " << vtkSMPTools::GetBackend()
+     << ")\n"
      << "- images: " << kSize << "x" << kSize << ", one sample per pixel; truth images "
      << Fmt("%.0f", truthMs) << " ms for the three analytic surfaces\n\n"
      << "## Verdict\n\n"

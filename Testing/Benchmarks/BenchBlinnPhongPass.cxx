@@ -19,6 +19,7 @@
  *   --quick: ~100 k triangles, 640x360, 3 frames (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
+#include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkActor.h"
@@ -56,27 +57,6 @@ void CloseDisplay(void* display);
 namespace
 {
 using Clock = std::chrono::steady_clock;
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-std::string CpuModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.compare(0, 10, "model name") == 0)
-    {
-      const auto colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "unknown";
-}
 
 std::string LoadAverage()
 {
@@ -278,7 +258,7 @@ int main(int argc, char* argv[])
   vtkBlinnPhongPass* pass = views[3].Pass;
 
   std::printf("vtkshading-bench-pass\n");
-  std::printf("CPU: %s\n", CpuModel().c_str());
+  std::printf("CPU: %s\n", vtkShadingTest::CPUModel().c_str());
   std::printf("%s\n", RendererString(views[0].Window).c_str());
   std::printf("load average at start: %s\n", LoadAverage().c_str());
   std::printf("window %dx%d offscreen, no MSAA; mesh %lld points, %lld triangles (sphere %dx%d, "
@@ -318,7 +298,7 @@ int main(int argc, char* argv[])
     views[k].Window->GetPixelData(width / 2, height / 2, width / 2, height / 2, 0, pixel, 0);
     const unsigned char* px = pixel->GetPointer(0);
     const bool lit = px[0] > 30 || px[1] > 30 || px[2] > 30;
-    rows.push_back({ configs[k].Name, Median(times[k]),
+    rows.push_back({ configs[k].Name, vtkShadingTest::Median(times[k]),
       *std::min_element(times[k].begin(), times[k].end()), lit });
     rewrites += views[k].Pass ? views[k].Pass->GetNumberOfShaderBuilds() : 0;
   }

@@ -29,6 +29,7 @@
  * Usage: vtkshading-bench-rays [--quick] [--size N] [--reps N] [--chunk M] [--threads N]
  */
 #include "vtkShadingReference.h"
+#include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkCellArray.h"
@@ -61,39 +62,9 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 using vtkShadingCore::ReferenceRenderer;
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-template <typename F>
-double TimeMs(F&& f)
-{
-  const auto t0 = Clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-std::string CPUModel()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.compare(0, 10, "model name") == 0)
-    {
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos)
-      {
-        const size_t start = line.find_first_not_of(' ', colon + 1);
-        return start == std::string::npos ? std::string() : line.substr(start);
-      }
-    }
-  }
-  return "unknown";
-}
+using vtkShadingTest::CPUModel;
+using vtkShadingTest::Median;
+using vtkShadingTest::TimeMs;
 
 // A triangulated vtkPolyData with point normals as a ReferenceMesh (world coordinates).
 vtkShadingCore::ReferenceMesh ToMesh(vtkPolyData* pd, const glm::dvec3& diffuse)

@@ -15,6 +15,7 @@
  * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N]
  */
 #include "vtkShadingTestMeshes.h"
+#include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkCellArray.h"
@@ -44,20 +45,8 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-template <typename F>
-double TimeMs(F&& f)
-{
-  const auto t0 = Clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using vtkShadingTest::Median;
+using vtkShadingTest::TimeMs;
 
 struct Row
 {

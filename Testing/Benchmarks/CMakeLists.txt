@@ -23,7 +23,7 @@ if (VTKSHADING_BUILD_RENDERING_TESTS)
   find_package(X11 REQUIRED)
   add_executable(vtkshading-bench-pass BenchBlinnPhongPass.cxx
     "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
-  target_link_libraries(vtkshading-bench-pass PRIVATE vtkShading::Shading
+  target_link_libraries(vtkshading-bench-pass PRIVATE vtkShading::Shading vtkshading_testcommon
     VTK::RenderingOpenGL2 VTK::FiltersSources X11::X11)
   vtk_module_autoinit(TARGETS vtkshading-bench-pass MODULES VTK::RenderingOpenGL2)
   add_test(NAME BenchBlinnPhongPassSmoke COMMAND vtkshading-bench-pass --quick)

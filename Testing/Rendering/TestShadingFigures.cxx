@@ -280,7 +280,8 @@ TEST(Figures, FrequenciesAndTessellationsFig8)
   CheckAgainstBaseline(win, "fig8-frequencies");
 }
 
-TEST(Figures, BunnyAtEveryFrequency)
+// The bunny at the three frequencies (on a ground plane with shadows and AO, or alone).
+static std::vector<Cell> BunnyCells(bool ground)
 {
   const auto mesh = BunnyMesh();
   std::vector<Cell> cells;
@@ -289,28 +290,27 @@ TEST(Figures, BunnyAtEveryFrequency)
     Cell c;
     c.Mesh = mesh;
     c.Frequency = f;
+    if (ground)
+    {
+      c.Ka = 0.3;
+      c.Ground = true;
+      c.AOSamples = 16;
+    }
     cells.push_back(c);
   }
+  return cells;
+}
+
+TEST(Figures, BunnyAtEveryFrequency)
+{
   vtkNew<vtkRenderWindow> win;
-  RenderGrid(win, 3, 1, cells);
+  RenderGrid(win, 3, 1, BunnyCells(false));
   CheckAgainstBaseline(win, "bunny-frequencies");
 }
 
 TEST(Figures, BunnyOnGroundShadowsAOAtEveryFrequency)
 {
-  const auto mesh = BunnyMesh();
-  std::vector<Cell> cells;
-  for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
-  {
-    Cell c;
-    c.Mesh = mesh;
-    c.Frequency = f;
-    c.Ka = 0.3;
-    c.Ground = true;
-    c.AOSamples = 16;
-    cells.push_back(c);
-  }
   vtkNew<vtkRenderWindow> win;
-  RenderGrid(win, 3, 1, cells);
+  RenderGrid(win, 3, 1, BunnyCells(true));
   CheckAgainstBaseline(win, "bunny-ground-shadows-ao");
 }
