@@ -235,3 +235,31 @@ TEST(MatchesReference, BunnyOnPlaneWithShadowsAndAO)
   }
   Check(setup, "bunny on plane, shadows + AO 8", 8);
 }
+
+// Quads (as vtkPlaneSource makes them) are split into triangles the way VTK's mapper splits
+// them, so Face shading and per-triangle shadows match the CPU reference on quad meshes too.
+TEST(MatchesReference, QuadMeshWithShadows)
+{
+  vtkNew<vtkPlaneSource> ground;
+  ground->SetOrigin(-2.0, -2.0, 0.0);
+  ground->SetPoint1(2.0, -2.0, 0.0);
+  ground->SetPoint2(-2.0, 2.0, 0.0);
+  ground->SetResolution(12, 12);
+  ground->Update();
+  vtkNew<vtkSphereSource> ball;
+  ball->SetCenter(0.0, 0.0, 0.6);
+  ball->SetRadius(0.5);
+  ball->SetThetaResolution(16);
+  ball->SetPhiResolution(12);
+  Check(
+    [&](Scene& scene)
+    {
+      AddMesh(scene, ground->GetOutput());
+      AddMesh(scene, WithNormals(ball->GetOutputPort()));
+      scene.Renderer->SetAmbient(0.3, 0.3, 0.3);
+      scene.Renderer->UseShadowsOn();
+      scene.LookAt(glm::dvec3(0.5, -5.0, 4.0), glm::dvec3(0.0));
+      scene.AddLight(glm::dvec3(2.0, 1.0, 2.5), true, 8.0);
+    },
+    "quad ground + ball, shadows", 0);
+}
