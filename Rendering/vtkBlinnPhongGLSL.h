@@ -106,70 +106,126 @@ vec3 bpViewDirection(vec3 p, vec3 n)
   return e2 > 0.0 ? -p * inversesqrt(e2) : n;
 }
 
+// Light i at point p: the unit vector l towards it and its attenuation (falloff and spot);
+// false when it adds nothing there (a light exactly at the point, outside the spot cone).
+bool bpLightGeometry(int i, vec3 p, out vec3 l, out float atten)
+{
+  l = bpLightToLight[i];
+  atten = 1.0;
+#ifdef BP_POSITIONAL
+  if (bpLightPositional[i] != 0)
+  {
+    vec3 d = bpLightPosition[i] - p;
+    float r2 = dot(d, d);
+    if (!(r2 > 0.0))
+    {
+      return false; // a light exactly at the point has no direction
+    }
+    float r = sqrt(r2);
+    l = d / r;
+#ifdef BP_FALLOFF_VTK
+    float den = bpLightAttenuation[i].x + bpLightAttenuation[i].y * r +
+      bpLightAttenuation[i].z * r2;
+    atten = den > 0.0 ? 1.0 / den : 0.0;
+#else
+    atten = 1.0 / max(r2, bpMinDistance2);
+#endif
+#ifdef BP_SPOT
+    if (bpLightSpot[i] != 0)
+    {
+      float c = dot(-l, bpLightSpotDirection[i]);
+      if (c < bpLightCosCone[i])
+      {
+        return false;
+      }
+      atten *= bpSpecularPower(c, bpLightSpotExponent[i]);
+    }
+#endif
+    atten = min(atten, 1.0e30); // keeps 0 * atten finite
+  }
+#endif
+  return true;
+}
+
+// One light's terms on the side of unit normal n (nl = n.l > 0 there): adds to D and S.
+void bpAddLight(int i, vec3 n, vec3 l, vec3 v, float nl, float atten, float power,
+  inout vec3 D, inout vec3 S)
+{
+  D += bpLightDiffuseI[i] * (atten * nl);
+#ifdef BP_SPECULAR
+  vec3 hv = l + v;
+  float hh = dot(hv, hv);
+  if (hh > 1.0e-12)
+  {
+    float nh = dot(n, hv) * inversesqrt(hh);
+    S += bpLightSpecularI[i] * (atten * bpSpecularPower(nh, power));
+  }
+#endif
+}
+
 // The light sums at point p (unit normal n, unit view direction v): D = sum I_d atten max(0,n.l)
 // and S = sum I_s atten max(0,n.h)^power, so that L = ka Ia + kd D + ks S. `visPoint` is the
-// shading point's index in the visibility buffer (shadows).
+// shading point's index in the visibility buffer (shadows). No highlight where n.l <= 0.
 void bpLightSums(vec3 p, vec3 n, vec3 v, float power, int visPoint, out vec3 D, out vec3 S)
 {
   D = vec3(0.0);
   S = vec3(0.0);
   for (int i = 0; i < BP_NUMBER_OF_LIGHTS; ++i)
   {
-    vec3 l = bpLightToLight[i];
-    float atten = 1.0;
-#ifdef BP_POSITIONAL
-    if (bpLightPositional[i] != 0)
+    vec3 l;
+    float atten;
+    float nl;
+    if (!bpLightGeometry(i, p, l, atten) || !((nl = dot(n, l)) > 0.0))
     {
-      vec3 d = bpLightPosition[i] - p;
-      float r2 = dot(d, d);
-      if (!(r2 > 0.0))
-      {
-        continue; // a light exactly at the point has no direction
-      }
-      float r = sqrt(r2);
-      l = d / r;
-#ifdef BP_FALLOFF_VTK
-      float den = bpLightAttenuation[i].x + bpLightAttenuation[i].y * r +
-        bpLightAttenuation[i].z * r2;
-      atten = den > 0.0 ? 1.0 / den : 0.0;
-#else
-      atten = 1.0 / max(r2, bpMinDistance2);
-#endif
-#ifdef BP_SPOT
-      if (bpLightSpot[i] != 0)
-      {
-        float c = dot(-l, bpLightSpotDirection[i]);
-        if (c < bpLightCosCone[i])
-        {
-          continue;
-        }
-        atten *= bpSpecularPower(c, bpLightSpotExponent[i]);
-      }
-#endif
-      atten = min(atten, 1.0e30); // keeps 0 * atten finite
-    }
-#endif
-    float nl = dot(n, l);
-    if (!(nl > 0.0))
-    {
-      continue; // behind the surface: no diffuse, no highlight
+      continue; // no light here, or behind the surface: no diffuse, no highlight
     }
 #ifdef BP_SHADOWS
     atten *= bpVisibilityAt(visPoint, i);
 #endif
-    D += bpLightDiffuseI[i] * (atten * nl);
-#ifdef BP_SPECULAR
-    vec3 hv = l + v;
-    float hh = dot(hv, hv);
-    if (hh > 1.0e-12)
-    {
-      float nh = dot(n, hv) * inversesqrt(hh);
-      S += bpLightSpecularI[i] * (atten * bpSpecularPower(nh, power));
-    }
-#endif
+    bpAddLight(i, n, l, v, nl, atten, power, D, S);
   }
   D = min(D, vec3(1.0e30));
   S = min(S, vec3(1.0e30));
+}
+
+// bpLightSums for both sides of a vertex at once, n (front) and -n (back), with their own powers
+// and visibility points: the light geometry is computed once, and each light lights at most one
+// side. The same values as two bpLightSums calls.
+void bpLightSumsTwoSided(vec3 p, vec3 n, vec3 v, float powerF, float powerB, int visFront,
+  int visBack, out vec3 DF, out vec3 SF, out vec3 DB, out vec3 SB)
+{
+  DF = vec3(0.0);
+  SF = vec3(0.0);
+  DB = vec3(0.0);
+  SB = vec3(0.0);
+  for (int i = 0; i < BP_NUMBER_OF_LIGHTS; ++i)
+  {
+    vec3 l;
+    float atten;
+    if (!bpLightGeometry(i, p, l, atten))
+    {
+      continue;
+    }
+    float nl = dot(n, l);
+    if (nl > 0.0)
+    {
+#ifdef BP_SHADOWS
+      atten *= bpVisibilityAt(visFront, i);
+#endif
+      bpAddLight(i, n, l, v, nl, atten, powerF, DF, SF);
+    }
+    else if (-nl > 0.0)
+    {
+#ifdef BP_SHADOWS
+      atten *= bpVisibilityAt(visBack, i);
+#endif
+      bpAddLight(i, -n, l, v, -nl, atten, powerB, DB, SB);
+    }
+  }
+  DF = min(DF, vec3(1.0e30));
+  SF = min(SF, vec3(1.0e30));
+  DB = min(DB, vec3(1.0e30));
+  SB = min(SB, vec3(1.0e30));
 }
 
 // The unoccluded ambient fraction at a shading point (1 without BP_AO).

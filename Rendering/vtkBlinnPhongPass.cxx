@@ -1164,18 +1164,15 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
     // Visibility points: two per vertex, front (n) then back (-n).
     impl += rays ? "    int bpVisFront = 2 * gl_VertexID;\n" : "    int bpVisFront = 0;\n";
     const std::string kd = cfg.PointScalars ? " * (diffuseIntensity * scalarColor.rgb)" : "";
-    impl += "    vec3 bpD;\n"
-            "    vec3 bpS;\n"
-            "    bpLightSums(bpP, bpN, bpV, bpPowerF, bpVisFront, bpD, bpS);\n"
-            "    bpDiffuseFrontVSOutput = bpD" +
+    impl += "    vec3 bpDF;\n"
+            "    vec3 bpDB;\n"
+            "    bpLightSumsTwoSided(bpP, bpN, bpV, bpPowerF, bpPowerB, bpVisFront, bpVisFront + 1,"
+            " bpDF, bpSpecularFrontVSOutput, bpDB, bpSpecularBackVSOutput);\n"
+            "    bpDiffuseFrontVSOutput = bpDF" +
       kd +
       ";\n"
-      "    bpSpecularFrontVSOutput = bpS;\n"
-      "    bpLightSums(bpP, -bpN, bpV, bpPowerB, bpVisFront + 1, bpD, bpS);\n"
-      "    bpDiffuseBackVSOutput = bpD" +
-      kd +
-      ";\n"
-      "    bpSpecularBackVSOutput = bpS;\n";
+      "    bpDiffuseBackVSOutput = bpDB" +
+      kd + ";\n";
     if (plan.AO)
     {
       impl += "    bpAmbientVisFrontVSOutput = bpAmbientVisibility(bpVisFront);\n"
