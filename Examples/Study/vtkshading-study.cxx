@@ -1220,8 +1220,9 @@ std::string Verdict(const std::vector<Row>& rows, const std::vector<std::string>
         << Fmt("%.1f", g[0]->DrawMs) << " ms without effects; with shadows "
         << Fmt("%.1f", g[1]->DrawMs) << " ms draw + " << Fmt("%.1f", g[1]->RaysMs)
         << " ms of rays (BVH " << Fmt("%.1f", g[1]->BVHMs) << " ms, once), RMSE "
-        << Fmt("%.5f", g[1]->RMSE) << " against the exact shadows; with shadows and AO "
-        << Fmt("%.1f", g[2]->DrawMs) << " + " << Fmt("%.1f", g[2]->RaysMs) << " ms.\n";
+        << Fmt("%.5f", g[1]->RMSE) << " (interior " << Fmt("%.5f", g[1]->InteriorRMSE)
+        << ") against the exact shadows; with shadows and AO " << Fmt("%.1f", g[2]->DrawMs) << " + "
+        << Fmt("%.1f", g[2]->RaysMs) << " ms.\n";
     }
     if (e[0] && e[1] && e[2])
     {
@@ -1230,8 +1231,9 @@ std::string Verdict(const std::vector<Row>& rows, const std::vector<std::string>
         << " ms with shadows (" << Fmt("%.1f", e[1]->RaysMs / e[0]->RaysMs) << "x), "
         << Fmt("%.1f", e[2]->RaysMs) << " ms with shadows and AO ("
         << Fmt("%.1f", e[2]->RaysMs / e[0]->RaysMs) << "x); BVH " << Fmt("%.1f", e[0]->BVHMs)
-        << " ms; RMSE against the analytic truth " << Fmt("%.5f", e[0]->RMSE) << " without and "
-        << Fmt("%.5f", e[1]->RMSE) << " with exact shadows.\n";
+        << " ms; RMSE against the analytic truth " << Fmt("%.5f", e[0]->RMSE) << " (interior "
+        << Fmt("%.5f", e[0]->InteriorRMSE) << ") without and " << Fmt("%.5f", e[1]->RMSE)
+        << " (interior " << Fmt("%.5f", e[1]->InteriorRMSE) << ") with exact shadows.\n";
     }
   }
   return v.str();
