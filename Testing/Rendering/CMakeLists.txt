@@ -38,4 +38,10 @@ foreach (_entry IN LISTS _vtkshading_rendering_tests)
   list(GET _parts 1 _filter)
   add_test(NAME ${_name} COMMAND TestBlinnPhongPass --gtest_filter=${_filter})
   set_tests_properties(${_name} PROPERTIES LABELS "rendering" TIMEOUT 300)
+  if (VTKSHADING_SANITIZE)
+    # The sanitized build runs the GPU tests too (label "sanitized", in the asan preset), with
+    # leak detection off: Mesa and Xlib keep allocations until exit that are not ours.
+    set_tests_properties(${_name} PROPERTIES LABELS "rendering;sanitized" TIMEOUT 900
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif ()
 endforeach ()
