@@ -570,11 +570,10 @@ struct PrimaryHit
   double B[3] = { 0.0, 0.0, 0.0 };
 };
 
-// One primary ray (re-centred origin, unit direction); false when it is not finite or misses.
-bool TracePrimary(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, PrimaryHit& hit,
-  ReferenceRenderer::RayCounts& counts)
+// A primary ray (re-centred origin, unit direction) for Embree; false when it is not finite or
+// has no direction (Debian's Embree aborts on such rays).
+bool MakePrimaryRay(const glm::dvec3& org, const glm::dvec3& dir, RTCRayHit& rh)
 {
-  RTCRayHit rh;
   rh.ray.org_x = static_cast<float>(org.x);
   rh.ray.org_y = static_cast<float>(org.y);
   rh.ray.org_z = static_cast<float>(org.z);
@@ -589,10 +588,18 @@ bool TracePrimary(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, 
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  if (!(std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) && std::isfinite(rh.ray.org_z) &&
-        std::isfinite(rh.ray.dir_x) && std::isfinite(rh.ray.dir_y) &&
-        std::isfinite(rh.ray.dir_z)) ||
-    !(rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f))
+  return std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) &&
+    std::isfinite(rh.ray.org_z) && std::isfinite(rh.ray.dir_x) && std::isfinite(rh.ray.dir_y) &&
+    std::isfinite(rh.ray.dir_z) &&
+    (rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f);
+}
+
+// One primary ray (re-centred origin, unit direction); false when it is not finite or misses.
+bool TracePrimary(RTCScene scene, const glm::dvec3& org, const glm::dvec3& dir, PrimaryHit& hit,
+  ReferenceRenderer::RayCounts& counts)
+{
+  RTCRayHit rh;
+  if (!MakePrimaryRay(org, dir, rh))
   {
     ++counts.Skipped;
     return false;
@@ -769,26 +776,8 @@ void ReferenceRenderer::FragmentShadePoints(const glm::dvec3* origins, const glm
   index.reserve(n);
   for (size_t i = 0; i < n; ++i)
   {
-    const glm::dvec3 org = origins[i] - in.Center;
     RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(org.x);
-    rh.ray.org_y = static_cast<float>(org.y);
-    rh.ray.org_z = static_cast<float>(org.z);
-    rh.ray.dir_x = static_cast<float>(directions[i].x);
-    rh.ray.dir_y = static_cast<float>(directions[i].y);
-    rh.ray.dir_z = static_cast<float>(directions[i].z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.time = 0.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    if (!(std::isfinite(rh.ray.org_x) && std::isfinite(rh.ray.org_y) &&
-          std::isfinite(rh.ray.org_z) && std::isfinite(rh.ray.dir_x) &&
-          std::isfinite(rh.ray.dir_y) && std::isfinite(rh.ray.dir_z)) ||
-      !(rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f))
+    if (!MakePrimaryRay(origins[i] - in.Center, directions[i], rh))
     {
       ++counts.Skipped;
       continue;

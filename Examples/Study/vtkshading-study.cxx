@@ -1455,68 +1455,40 @@ int main(int argc, char* argv[])
         normalsMs += ms;
       }
       study.Gpu.SetMeshes(meshes, spec.Materials);
-      for (int f : allFreqs)
+      // Each renderer without effects, with shadows, then with shadows and AO: the GPU pass
+      // (Embree visibility at the frequency) and the CPU reference.
+      for (const bool gpu : { true, false })
       {
-        Row r;
-        r.Surface = "falloff";
-        r.Renderer = "gpu-pass";
-        r.Frequency = FrequencyName(f);
-        r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
-        r.Precision = "float";
-        r.Triangles = tris;
-        r.Reference = "analytic";
-        r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
-        const Frame fr = study.Gpu.Render(f, study.Frames, r.DrawMs, r.FirstFrameMs);
-        SetError(r, Compare(truthPlain, fr));
-        study.Rows.push_back(r);
-        study.Bar.Done(r);
-      }
-      // The GPU pass with shadows, then shadows and AO (Embree visibility at the frequency).
-      for (int effect = 1; effect < 3; ++effect)
-      {
-        study.Gpu.SetEffects(true, effect == 2 ? aoSamples : 0);
-        for (int f : allFreqs)
+        for (int effect = 0; effect < 3; ++effect)
         {
-          Row r;
-          r.Surface = "falloff";
-          r.Renderer = "gpu-pass";
-          r.Frequency = FrequencyName(f);
-          r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
-          r.Precision = "float";
-          r.Triangles = tris;
-          r.Effects = effect == 1 ? "shadows" : "shadows+ao";
-          r.Reference = effect == 2 ? aoRef : "analytic-shadows";
-          r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
-          const Frame fr =
-            study.Gpu.Render(f, study.Frames, r.DrawMs, r.FirstFrameMs, &r.BVHMs, &r.RaysMs);
-          SetError(r, Compare(effect == 1 ? truthShadow : aoReference, fr));
-          study.Rows.push_back(r);
-          study.Bar.Done(r);
+          if (gpu)
+          {
+            study.Gpu.SetEffects(effect > 0, effect == 2 ? aoSamples : 0);
+          }
+          for (int f : allFreqs)
+          {
+            Row r;
+            r.Surface = "falloff";
+            r.Renderer = gpu ? "gpu-pass" : "cpu-reference";
+            r.Frequency = FrequencyName(f);
+            r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
+            r.Precision = gpu ? "float" : "double";
+            r.Triangles = tris;
+            r.Effects = effect == 0 ? "none" : (effect == 1 ? "shadows" : "shadows+ao");
+            r.Reference = effect == 2 ? aoRef : (effect == 1 ? "analytic-shadows" : "analytic");
+            r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
+            const Frame fr = gpu
+              ? study.Gpu.Render(f, study.Frames, r.DrawMs, r.FirstFrameMs, &r.BVHMs, &r.RaysMs)
+              : RenderReference(
+                  spec, meshes, f, effect > 0, effect == 2 ? aoSamples : 0, r.BVHMs, r.RaysMs);
+            SetError(
+              r, Compare(effect == 0 ? truthPlain : (effect == 1 ? truthShadow : aoReference), fr));
+            study.Rows.push_back(r);
+            study.Bar.Done(r);
+          }
         }
       }
       study.Gpu.SetEffects(false, 0);
-      for (int effect = 0; effect < 3; ++effect)
-      {
-        for (int f : allFreqs)
-        {
-          Row r;
-          r.Surface = "falloff";
-          r.Renderer = "cpu-reference";
-          r.Frequency = FrequencyName(f);
-          r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
-          r.Precision = "double";
-          r.Triangles = tris;
-          r.Effects = effect == 0 ? "none" : (effect == 1 ? "shadows" : "shadows+ao");
-          r.Reference = effect == 2 ? aoRef : (effect == 1 ? "analytic-shadows" : "analytic");
-          r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
-          const Frame fr = RenderReference(
-            spec, meshes, f, effect > 0, effect == 2 ? aoSamples : 0, r.BVHMs, r.RaysMs);
-          SetError(
-            r, Compare(effect == 0 ? truthPlain : (effect == 1 ? truthShadow : aoReference), fr));
-          study.Rows.push_back(r);
-          study.Bar.Done(r);
-        }
-      }
     }
   }
 
