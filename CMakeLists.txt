@@ -109,6 +109,22 @@ if (VTKSHADING_BUILD_TESTING)
   enable_testing()
 endif ()
 
+# find_package(VTK ... COMPONENTS ${ARGN}) for a directory whose programs use
+# VTK::InteractionStyle (directly, or through the charts): it depends on VTK::mpi, whose
+# find_package(MPI COMPONENTS C) needs the C language, and the dependency targets this
+# find_package imports (MPI::MPI_C, JsonCpp::JsonCpp, ...) must be visible at the top level, where
+# the VTK:: targets were first imported and their link interfaces are resolved.
+macro (vtkshading_find_vtk_components)
+  enable_language(C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${ARGN})
+  get_property(_vtkshading_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+  foreach (_vtkshading_target IN LISTS _vtkshading_imported)
+    if (NOT _vtkshading_target MATCHES "^(VTK|X11)::")
+      set_property(TARGET ${_vtkshading_target} PROPERTY IMPORTED_GLOBAL TRUE)
+    endif ()
+  endforeach ()
+endmacro ()
+
 if (VTKSHADING_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()

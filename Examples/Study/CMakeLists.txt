@@ -1,19 +1,10 @@
 # vtkshading-study: the accuracy-cost study (see vtkshading-study.cxx and the README).
 # The charts (vtkChartXY in a vtkContextView) pull in VTK::ViewsContext2D and, for the view's
-# interactor, VTK::InteractionStyle, which depends on VTK::mpi: its find_package(MPI COMPONENTS C)
-# needs the C language, and the imported dependency targets must be visible at the top level (as
-# in Examples/vtkshade).
-enable_language(C)
-find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersSources FiltersModeling IOPLY
-  IOImage RenderingOpenGL2 RenderingFreeType RenderingContextOpenGL2 ViewsContext2D ChartsCore
+# interactor, VTK::InteractionStyle: hence the top level's vtkshading_find_vtk_components.
+vtkshading_find_vtk_components(FiltersCore FiltersSources FiltersModeling IOPLY IOImage
+  RenderingOpenGL2 RenderingFreeType RenderingContextOpenGL2 ViewsContext2D ChartsCore
   InteractionStyle)
 find_package(X11 REQUIRED)
-get_property(_study_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
-foreach (_target IN LISTS _study_imported)
-  if (NOT _target MATCHES "^(VTK|X11)::")
-    set_property(TARGET ${_target} PROPERTY IMPORTED_GLOBAL TRUE)
-  endif ()
-endforeach ()
 
 add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx
   "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")

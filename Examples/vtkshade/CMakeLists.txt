@@ -1,19 +1,8 @@
 # vtkshade: the command-line renderer (installed), its image checker and its CTest cases ("cli").
-# InteractionStyle (for --interactive) depends on VTK::mpi, whose find_package(MPI COMPONENTS C)
-# needs the C language: without it MPI::MPI_C is never created and CMake's generate step fails.
-enable_language(C)
-find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingCore InteractionStyle
+# InteractionStyle (for --interactive) needs the top level's vtkshading_find_vtk_components.
+vtkshading_find_vtk_components(RenderingOpenGL2 RenderingCore InteractionStyle
   FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
 find_package(X11 REQUIRED)
-# The VTK:: targets were imported by the top-level find_package(VTK), so their link interfaces
-# (VTK::mpi -> MPI::MPI_C, VTK::jsoncpp -> JsonCpp::JsonCpp) are resolved there: the dependency
-# targets this directory's find_package(VTK) imported must be visible there too.
-get_property(_vtkshade_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
-foreach (_target IN LISTS _vtkshade_imported)
-  if (NOT _target MATCHES "^(VTK|X11)::")
-    set_property(TARGET ${_target} PROPERTY IMPORTED_GLOBAL TRUE)
-  endif ()
-endforeach ()
 
 add_executable(vtkshade vtkshade.cxx vtkshadeDisplay.cxx)
 target_link_libraries(vtkshade PRIVATE vtkShading::Shading VTK::RenderingOpenGL2
