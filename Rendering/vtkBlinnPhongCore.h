@@ -95,15 +95,20 @@ inline double SpecularPower(double x, double p)
   return std::pow(x, p);
 }
 
-/// The factor I-independent part of one light: attenuation and spot, and the unit l.
+/// The factor I-independent part of one light: attenuation and spot, and the unit l (and, when
+/// asked, the distance r to a positional light; infinity for a directional one).
 /// Returns false when the light adds nothing at this point (r = 0, outside the spot cone).
 inline bool LightGeometry(const BlinnPhongLight& light, const glm::dvec3& p, double minDistance,
-  glm::dvec3& l, double& atten)
+  glm::dvec3& l, double& atten, double* distance = nullptr)
 {
   if (!light.Positional)
   {
     l = light.ToLight;
     atten = 1.0;
+    if (distance)
+    {
+      *distance = HUGE_VAL;
+    }
     return true;
   }
   const glm::dvec3 d = light.Position - p;
@@ -113,6 +118,10 @@ inline bool LightGeometry(const BlinnPhongLight& light, const glm::dvec3& p, dou
     return false;
   }
   const double r = std::sqrt(r2);
+  if (distance)
+  {
+    *distance = r;
+  }
   l = d / r;
   if (light.Mode == Falloff::InverseSquare)
   {

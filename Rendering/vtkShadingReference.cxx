@@ -261,17 +261,14 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
     {
       const BlinnPhongLight& light = scene.Lights[li];
       glm::dvec3 l;
-      double atten;
+      double atten, r;
       if (!(light.ShadowAttenuation > 0.0) ||
-        !LightGeometry(light, pWorld, scene.MinDistance, l, atten) || !(glm::dot(n, l) > 0.0))
+        !LightGeometry(light, pWorld, scene.MinDistance, l, atten, &r) || !(glm::dot(n, l) > 0.0))
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
       }
-      double tfar = std::numeric_limits<double>::infinity();
-      if (light.Positional)
-      {
-        tfar = glm::length(light.Position - pWorld) * (1.0 - 1e-7);
-      }
+      // Up to (just short of) a positional light; to infinity towards a directional one.
+      const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
       send(OffsetOrigin(pLocal, err, ng, l), l, tfar, static_cast<int>(li),
         static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)));
     }
