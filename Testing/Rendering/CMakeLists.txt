@@ -24,7 +24,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassFace:FaceMode.*"
   "BlinnPhongPassFrequencies:Frequencies.*"
   "BlinnPhongPassModel:Model.*"
-  "BlinnPhongPassHardCases:HardCases.*"
+  "BlinnPhongPassHardCases:*HardCases.*"
   "BlinnPhongPassShaderCache:ShaderCache.*"
   "BlinnPhongPassUnlit:Unlit.*"
   "BlinnPhongPassSettings:Settings.*"

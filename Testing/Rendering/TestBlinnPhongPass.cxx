@@ -437,10 +437,18 @@ TEST(Model, HighlightNarrowsAsPowerGrows)
 }
 
 //------------------------------------------------------------------------------
-// 4. Hard cases: the pixels are the model's defined values.
-TEST(HardCases, LightOnTheSurface)
+// 4. Hard cases: the pixels are the model's defined values, without and with shadows (nothing
+// occludes these scenes, so shadow rays must change nothing: no acne, no NaN).
+class HardCases : public ::testing::TestWithParam<bool>
+{
+protected:
+  void Shadows(Scene& scene) { scene.Renderer->SetUseShadows(this->GetParam()); }
+};
+
+TEST_P(HardCases, LightOnTheSurface)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene);
   scene.Renderer->SetAmbient(0.5, 0.5, 0.5);
   const glm::dvec3 lp(0.33, 0.21, 0.0);
@@ -452,11 +460,12 @@ TEST(HardCases, LightOnTheSurface)
   EXPECT_GE(checked, 75);
 }
 
-TEST(HardCases, LightOppositeToView)
+TEST_P(HardCases, LightOppositeToView)
 {
   // Parallel projection, normals (0,0,-1) on front-facing triangles and a directional light
   // along -z: l = -v exactly, n.l = 1, l + v = 0: diffuse only, no specular (no NaN).
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene, glm::dvec3(0.0), -1.0);
   scene.LookAt(glm::dvec3(0.0, 0.0, 6.0), glm::dvec3(0.0), true, 1.6);
   scene.AddLight(glm::dvec3(0.0, 0.0, -1.0), false, 1.0);
@@ -468,9 +477,10 @@ TEST(HardCases, LightOppositeToView)
   EXPECT_NEAR(img.At(kSize / 2, kSize / 2)[2], expected.z, kTolerance);
 }
 
-TEST(HardCases, PowerZero)
+TEST_P(HardCases, PowerZero)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene);
   actor->GetProperty()->SetSpecularPower(0.0);
   actor->GetProperty()->SetSpecular(0.2);
@@ -479,9 +489,10 @@ TEST(HardCases, PowerZero)
   EXPECT_EQ(CheckPlane(scene, img, actor, 0.0), 81);
 }
 
-TEST(HardCases, PowerHuge)
+TEST_P(HardCases, PowerHuge)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene);
   ASSERT_TRUE(vtkBlinnPhongPass::SetActorSpecularPower(actor, 1e4));
   scene.AddLight(glm::dvec3(0.3, -0.2, 1.5), true, 2.0);
@@ -489,9 +500,10 @@ TEST(HardCases, PowerHuge)
   EXPECT_EQ(CheckPlane(scene, img, actor, 0.0), 81);
 }
 
-TEST(HardCases, LightBehindTheSurface)
+TEST_P(HardCases, LightBehindTheSurface)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene);
   scene.Renderer->SetAmbient(0.5, 0.5, 0.5);
   actor->GetProperty()->SetSpecular(1.0);
@@ -511,9 +523,10 @@ TEST(HardCases, LightBehindTheSurface)
   EXPECT_LE(maxRed, ambient.x + kTolerance);
 }
 
-TEST(HardCases, FarLight)
+TEST_P(HardCases, FarLight)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene);
   scene.AddLight(glm::dvec3(3e5, 2e5, 1e6), true, 1.2e12);
   const Image img = scene.Render();
@@ -521,9 +534,10 @@ TEST(HardCases, FarLight)
   EXPECT_GT(img.At(kSize / 2, kSize / 2)[0], 60); // lit: I / r^2 ~ 1
 }
 
-TEST(HardCases, LargeCoordinateOffset)
+TEST_P(HardCases, LargeCoordinateOffset)
 {
   Scene scene(kSize, kSize);
+  this->Shadows(scene);
   const glm::dvec3 offset(1e5, -1e5, 1e5);
   vtkSmartPointer<vtkActor> actor = AddPlane(scene, offset);
   scene.AddLight(offset + glm::dvec3(0.3, -0.2, 1.5), true, 2.0);
@@ -531,12 +545,14 @@ TEST(HardCases, LargeCoordinateOffset)
   EXPECT_EQ(CheckPlane(scene, img, actor, offset.z), 81);
 }
 
-TEST(HardCases, AllFrequenciesFiniteAndBounded)
+TEST_P(HardCases, AllFrequenciesFiniteAndBounded)
 {
   // The hard lights at every frequency: the square renders (no NaN turned black) everywhere.
   for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX })
   {
     Scene scene(kSize, kSize);
+    this->Shadows(scene);
+    this->Shadows(scene);
     vtkSmartPointer<vtkActor> actor = AddPlane(scene);
     scene.Renderer->SetAmbient(0.5, 0.5, 0.5);
     ASSERT_TRUE(vtkBlinnPhongPass::SetActorSpecularPower(actor, 1e4));
@@ -554,6 +570,8 @@ TEST(HardCases, AllFrequenciesFiniteAndBounded)
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ShadowsOffOn, HardCases, ::testing::Bool());
 
 //------------------------------------------------------------------------------
 // 5. Switching frequency re-uses the shaders.
