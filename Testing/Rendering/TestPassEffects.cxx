@@ -349,3 +349,44 @@ TEST(Effects, NonFinitePointsAreSkippedNotTraced)
     EXPECT_GT(lit, 500) << vtkBlinnPhongPass::GetFrequencyAsString(f);
   }
 }
+
+// Per-pixel visibility in a viewport that does not start at the window's corner: the right half
+// of a 2w x h window shows exactly what a w x h window shows (shadows land on the right pixels).
+TEST(Effects, FragmentShadowsInAnOffsetViewport)
+{
+  auto setup = [](Scene& scene)
+  {
+    GroundAndBox g;
+    AddGroundAndBox(scene, g, 4);
+    scene.Renderer->UseShadowsOn();
+    scene.LookAt(glm::dvec3(0.0, -6.0, 6.0), glm::dvec3(0.0));
+    scene.AddLight(glm::dvec3(4.0, 1.0, 1.5), true, 20.0);
+    scene.Pass->SetFrequencyToFragment();
+  };
+  Scene alone(120, 100);
+  setup(alone);
+  alone.Renderer->UseShadowsOff();
+  const Image unshadowed = alone.Render();
+  alone.Renderer->UseShadowsOn();
+  const Image a = alone.Render();
+  Scene half(240, 100);
+  half.Renderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  setup(half);
+  const Image b = half.Render();
+  long differ = 0, dark = 0;
+  for (int j = 0; j < a.H; ++j)
+  {
+    for (int i = 0; i < a.W; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        differ += std::abs(int(a.At(i, j)[k]) - int(b.At(i + a.W, j)[k])) > 2 ? 1 : 0;
+      }
+      dark += unshadowed.At(i, j)[0] > a.At(i, j)[0] + 10 ? 1 : 0;
+    }
+  }
+  std::printf("offset viewport: %ld channel values differ, %ld shadowed pixels\n", differ, dark);
+  EXPECT_GT(half.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+  EXPECT_GT(dark, 200); // the box's shadow is in the picture
+  EXPECT_EQ(differ, 0);
+}
