@@ -141,11 +141,6 @@ glm::dvec3 TowardEye(
 
 namespace
 {
-bool FiniteVec(const glm::dvec3& v)
-{
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
 // Hands `rays` to one of Embree's stream queries, `trace(ctx, first, count)`, 256 at a time.
 template <typename Ray, typename Trace>
 void TraceInChunks(std::vector<Ray>& rays, Trace&& trace)
@@ -634,25 +629,6 @@ ReferenceRenderer::ShadePoint FragmentPoint(const ReferenceMesh& m, int32_t mesh
   sp.Key = key;
   return sp;
 }
-}
-
-bool ReferenceRenderer::FragmentShadePoint(const glm::dvec3& origin, const glm::dvec3& direction,
-  uint64_t key, const glm::dvec3& eye, ShadePoint& sp, int32_t* globalTriangle,
-  RayCounts& counts) const
-{
-  const Internals& in = *this->Internal;
-  PrimaryHit hit;
-  if (!in.Scene || !TracePrimary(in.Scene, origin - in.Center, direction, hit, counts))
-  {
-    return false;
-  }
-  const ReferenceMesh& m = in.Data.Meshes[hit.Mesh];
-  sp = FragmentPoint(m, hit.Mesh, m.Triangles[hit.Triangle], hit.B, in.Center, eye, key);
-  if (globalTriangle)
-  {
-    *globalTriangle = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
-  }
-  return true;
 }
 
 ReferenceImage ReferenceRenderer::Render(

@@ -188,15 +188,11 @@ public:
    *   towards `eye`;
    * - Vertex: vertex `vertex` of mesh `mesh`, with its normal (`back`: negated), the set a
    *   triangle facing away from the eye uses; a zero normal falls back to `fallback`;
-   * - Fragment: the point a primary ray (origin and direction in world coordinates) hits, with
-   *   the normal interpolated and turned towards `eye`; false when it hits nothing (or is not
-   *   finite); `key` seeds the AO rotation (Render() uses the pixel index).
+   * - Fragment: see FragmentShadePoints().
    */
   ShadePoint FaceShadePoint(int32_t global, const glm::dvec3& eye) const;
   ShadePoint VertexShadePoint(
     int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const;
-  bool FragmentShadePoint(const glm::dvec3& origin, const glm::dvec3& direction, uint64_t key,
-    const glm::dvec3& eye, ShadePoint& sp, int32_t* globalTriangle, RayCounts& counts) const;
 
   /// One occlusion ray as ComputeVisibility casts it (re-centred frame, see GetCenter()).
   struct OcclusionRay
@@ -219,8 +215,11 @@ public:
   glm::dvec3 GetCenter() const;
 
   /**
-   * FragmentShadePoint for `n` rays at once (rtcIntersect1M), each with its origin as the eye:
-   * hit[i] is 1 where ray i hit and points[i] is then its shading point.
+   * The Fragment shading points of `n` primary rays (origins and unit directions in world
+   * coordinates), traced at once with rtcIntersect1M: the hit point with the normal interpolated
+   * and turned towards the ray's origin (the eye). hit[i] is 1 where ray i hit (and is finite)
+   * and points[i] is then its shading point; keys[i] seeds its AO rotation (Render() uses the
+   * pixel index).
    */
   void FragmentShadePoints(const glm::dvec3* origins, const glm::dvec3* directions,
     const uint64_t* keys, size_t n, ShadePoint* points, unsigned char* hit,

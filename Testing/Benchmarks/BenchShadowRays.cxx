@@ -7,7 +7,7 @@
  * Scene: the shipped bunny, Loop-subdivided twice (58.8 k triangles) with vtkVertexNormals
  * normals, on a triangulated 90 x 90 ground plane (16.2 k triangles), lit by two positional
  * lights above it, shadows on. The shading points are those of the Fragment frequency: one
- * primary ray per pixel centre of a W x H image (ReferenceRenderer::FragmentShadePoint), the
+ * primary ray per pixel centre of a W x H image (ReferenceRenderer::FragmentShadePoints), the
  * points that hit kept.
  *
  * Figures (medians of repeated runs):
