@@ -309,19 +309,6 @@ struct vtkBlinnPhongPass::Internals
   // Ray tracing (only when the plan asks): the Embree scene of the lit surfaces and what it was
   // built from (rebuilt when an actor, its data's MTime, its matrix or its visibility changes).
   std::unique_ptr<vtkShadingCore::ReferenceRenderer> Tracer;
-  struct BuiltMesh
-  {
-    vtkActor* Actor;
-    vtkPolyData* Data;
-    vtkMTimeType DataTime;
-    double Matrix[16];
-    bool operator==(const BuiltMesh& o) const
-    {
-      return this->Actor == o.Actor && this->Data == o.Data && this->DataTime == o.DataTime &&
-        std::equal(this->Matrix, this->Matrix + 16, o.Matrix);
-    }
-  };
-  std::vector<BuiltMesh> Built;
   std::vector<vtkShadingScene::SceneMesh> Traced;
   struct PropVisibility
   {
@@ -744,17 +731,11 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   using Clock = std::chrono::steady_clock;
 
   // The scene, rebuilt only when the traced geometry changed.
-  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren, nullptr);
-  std::vector<Internals::BuiltMesh> built;
-  for (const vtkShadingScene::SceneMesh& m : sources)
-  {
-    Internals::BuiltMesh b;
-    b.Actor = m.Actor;
-    b.Data = m.Data;
-    b.DataTime = m.Data->GetMTime();
-    std::copy(m.Matrix, m.Matrix + 16, b.Matrix);
-    built.push_back(b);
-  }
+  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren);
+  const bool sameGeometry = in.Tracer && sources.size() == in.Traced.size() &&
+    std::equal(sources.begin(), sources.end(), in.Traced.begin(),
+      [](const vtkShadingScene::SceneMesh& a, const vtkShadingScene::SceneMesh& b)
+      { return a.SameGeometry(b); });
   vtkShadingCore::ReferenceScene lighting;
   for (int i = 0; i < in.NumberOfLights; ++i)
   {
@@ -769,11 +750,12 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   lighting.Shadows = in.Plan.Shadows;
   lighting.AOSamples = in.Plan.AO ? this->AmbientOcclusionSamples : 0;
   lighting.AODistance = this->AmbientOcclusionDistance;
-  if (!in.Tracer || built != in.Built)
+  if (!sameGeometry)
   {
     const auto t0 = Clock::now();
     vtkShadingCore::ReferenceScene scene = lighting;
-    in.Traced = vtkShadingScene::Meshes(ren, &scene.Meshes);
+    vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
+    in.Traced = sources;
     if (!in.Tracer)
     {
       in.Tracer.reset(new vtkShadingCore::ReferenceRenderer);
@@ -786,10 +768,9 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
     {
       vtkErrorMacro(<< "Shadows and ambient occlusion are off: " << e.what());
       in.Tracer.reset();
-      in.Built.clear();
+      in.Traced.clear();
       return;
     }
-    in.Built = built;
     ++this->NumberOfBVHBuilds;
     this->LastBVHBuildTime = std::chrono::duration<double>(Clock::now() - t0).count();
   }

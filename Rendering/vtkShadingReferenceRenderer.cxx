@@ -100,7 +100,8 @@ bool vtkShadingReferenceRenderer::Render(
     return false;
   }
   vtkShadingCore::ReferenceScene scene;
-  vtkShadingScene::Meshes(ren, &scene.Meshes);
+  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren);
+  vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
   scene.Ambient = V3(ren->GetAmbient());
   scene.Shadows = this->Shadows || ren->GetUseShadows();
   scene.AOSamples = this->AmbientOcclusionSamples;

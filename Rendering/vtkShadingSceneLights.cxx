@@ -193,8 +193,7 @@ void AddMesh(vtkActor* actor, vtkPolyData* pd, vtkMatrix4x4* m, SceneMesh& sourc
 }
 }
 
-std::vector<SceneMesh> Meshes(
-  vtkRenderer* renderer, std::vector<vtkShadingCore::ReferenceMesh>* meshes)
+std::vector<SceneMesh> Meshes(vtkRenderer* renderer)
 {
   std::vector<SceneMesh> result;
   vtkActorCollection* actors = renderer->GetActors();
@@ -221,16 +220,24 @@ std::vector<SceneMesh> Meshes(
     SceneMesh source;
     source.Actor = actor;
     source.Data = pd;
+    source.DataTime = pd->GetMTime();
     vtkNew<vtkMatrix4x4> m;
     actor->GetMatrix(m);
     std::copy(m->GetData(), m->GetData() + 16, source.Matrix);
-    if (meshes)
-    {
-      AddMesh(actor, pd, m, source, *meshes);
-    }
     result.push_back(source);
   }
   return result;
+}
+
+void ReferenceMeshes(
+  std::vector<SceneMesh>& sources, std::vector<vtkShadingCore::ReferenceMesh>& meshes)
+{
+  vtkNew<vtkMatrix4x4> m;
+  for (SceneMesh& source : sources)
+  {
+    m->DeepCopy(source.Matrix);
+    AddMesh(source.Actor, source.Data, m, source, meshes);
+  }
 }
 
 } // namespace vtkShadingScene

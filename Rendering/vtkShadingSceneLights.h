@@ -17,6 +17,7 @@
 #include "vtkShadingReference.h"
 #include "vtkType.h"
 
+#include <algorithm> // for std::equal
 #include <vector>
 
 class vtkActor;
@@ -36,13 +37,21 @@ struct SceneLight
   bool FollowsCamera = false;
 };
 
-/// Where a mesh of Meshes() comes from.
+/// A lit surface actor of Meshes(): where a ray-traced mesh comes from.
 struct SceneMesh
 {
   vtkActor* Actor = nullptr;
   vtkPolyData* Data = nullptr;
-  vtkIdType PolygonTriangles = 0; ///< triangles from polygons (the strips' follow)
+  vtkMTimeType DataTime = 0;      ///< the poly data's MTime
   double Matrix[16] = {};         ///< the actor's matrix
+  vtkIdType PolygonTriangles = 0; ///< triangles from polygons (the strips' follow); set by
+                                  ///< ReferenceMeshes()
+  /// The same triangles in the same place: same actor, data (and its MTime) and matrix.
+  bool SameGeometry(const SceneMesh& o) const
+  {
+    return this->Actor == o.Actor && this->Data == o.Data && this->DataTime == o.DataTime &&
+      std::equal(this->Matrix, this->Matrix + 16, o.Matrix);
+  }
 };
 
 /**
@@ -58,13 +67,18 @@ VTKSHADING_EXPORT std::vector<SceneLight> Lights(
 /**
  * The visible, lit, surface-represented actors of `renderer` whose mapper's input is a
  * vtkPolyData with points, in the order of the renderer's actor collection (their pipelines are
- * updated first, as a render would). When `meshes` is given, each is appended as triangles in
- * world coordinates: points through the actor matrix, active point normals through its normal
- * matrix (none: zero normals, so the face normal is used), polygons fanned (0, k, k+1), strips
- * split, and the vtkProperty's material (SPECULAR_POWER() key of vtkBlinnPhongPass included).
+ * updated first, as a render would).
  */
-VTKSHADING_EXPORT std::vector<SceneMesh> Meshes(
-  vtkRenderer* renderer, std::vector<vtkShadingCore::ReferenceMesh>* meshes);
+VTKSHADING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
+
+/**
+ * Appends each of `sources` to `meshes` as triangles in world coordinates: points through the
+ * actor matrix, active point normals through its normal matrix (none: zero normals, so the face
+ * normal is used), polygons fanned (0, k, k+1), strips split, and the vtkProperty's material
+ * (SPECULAR_POWER() key of vtkBlinnPhongPass included). Sets each source's PolygonTriangles.
+ */
+VTKSHADING_EXPORT void ReferenceMeshes(
+  std::vector<SceneMesh>& sources, std::vector<vtkShadingCore::ReferenceMesh>& meshes);
 
 } // namespace vtkShadingScene
 
