@@ -34,17 +34,19 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecut
 find_package(glm REQUIRED)
 find_package(embree 3 REQUIRED)
 
+# Two VTK modules, each described by the vtk.module in its own folder (VTK's and f3d's layout):
+# vtkShading::Filters (Filters/, the normals filter) and vtkShading::Rendering (Rendering/, the
+# pass and the CPU reference). vtk_module_build adds each folder as a subdirectory; each folder
+# also declares its VTK-free core library (linked by no VTK target's headers, see ARCHITECTURE.md).
+# The top-level vtk.module is the package's umbrella description (vtkShading::Shading, both
+# modules); it is not scanned here (a module in the source root cannot be built from it).
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module"
-  REQUEST_MODULES vtkShading::Shading
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES vtkShading::Filters vtkShading::Rendering
   PROVIDES_MODULES _vtkshading_modules
   ENABLE_TESTS OFF)
-
-# The module is described by the top-level vtk.module; its library is declared in
-# Filters/CMakeLists.txt (vtk_module_build adds a module's directory as a subdirectory, which the
-# top level cannot be).
-set_property(GLOBAL PROPERTY "_vtk_module_vtkShading::Shading_file"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module")
 vtk_module_build(
   MODULES ${_vtkshading_modules}
   PACKAGE vtkShading
@@ -56,10 +58,16 @@ vtk_module_build(
   VERSION "${PROJECT_VERSION}"
   SOVERSION "0")
 
+# vtkShading::Shading: both modules, the one target applications link (in the build tree here,
+# and in the installed package through vtkShadingConfig.cmake).
+add_library(vtkShadingShading INTERFACE)
+target_link_libraries(vtkShadingShading INTERFACE vtkShading::Filters vtkShading::Rendering)
+add_library(vtkShading::Shading ALIAS vtkShadingShading)
+
 # The package users find with find_package(vtkShading).
 include(CMakePackageConfigHelpers)
 configure_package_config_file(
-  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/CMake/vtkShadingConfig.cmake.in"
+  "${CMAKE_CURRENT_SOURCE_DIR}/CMake/vtkShadingConfig.cmake.in"
   "${CMAKE_BINARY_DIR}/vtkShadingConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkShading")
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/vtkShadingConfigVersion.cmake"
@@ -97,7 +105,8 @@ if (VTKSHADING_WRAP_PYTHON)
     "\"\"\"vtkShading: physically honest local shading for VTK.\"\"\"\n"
     "import vtkmodules.vtkCommonCore  # noqa: F401 (VTK's types first)\n"
     "import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL2 overrides)\n"
-    "from .vtkShading import *  # noqa: F401,F403\n")
+    "from .vtkShadingFilters import *  # noqa: F401,F403\n"
+    "from .vtkShadingRendering import *  # noqa: F401,F403\n")
   install(FILES "${CMAKE_BINARY_DIR}/${_vtkshading_python_destination}/vtkshading/__init__.py"
     DESTINATION "${_vtkshading_python_destination}/vtkshading")
   set(VTKSHADING_PYTHONPATH "${CMAKE_BINARY_DIR}/${_vtkshading_python_destination}")
@@ -124,6 +133,11 @@ macro (vtkshading_find_vtk_components)
     endif ()
   endforeach ()
 endmacro ()
+
+# Helpers shared by the examples and the tests (Testing may use Examples, never the reverse).
+if (VTKSHADING_BUILD_EXAMPLES OR VTKSHADING_BUILD_TESTING)
+  add_subdirectory(Examples/Common)
+endif ()
 
 if (VTKSHADING_BUILD_EXAMPLES)
   add_subdirectory(Examples)

@@ -37,11 +37,11 @@
 #define vtkVertexNormals_h
 
 #include "vtkPolyDataAlgorithm.h"
-#include "vtkShadingModule.h" // for export macro
+#include "vtkShadingFiltersModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 
-class VTKSHADING_EXPORT vtkVertexNormals : public vtkPolyDataAlgorithm
+class VTKSHADINGFILTERS_EXPORT vtkVertexNormals : public vtkPolyDataAlgorithm
 {
 public:
   static vtkVertexNormals* New();

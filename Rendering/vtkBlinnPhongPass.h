@@ -85,7 +85,7 @@
 #define vtkBlinnPhongPass_h
 
 #include "vtkOpenGLRenderPass.h"
-#include "vtkShadingModule.h" // for export macro
+#include "vtkShadingRenderingModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 
@@ -93,7 +93,7 @@ class vtkActor;
 class vtkInformationDoubleKey;
 class vtkRenderer;
 
-class VTKSHADING_EXPORT vtkBlinnPhongPass : public vtkOpenGLRenderPass
+class VTKSHADINGRENDERING_EXPORT vtkBlinnPhongPass : public vtkOpenGLRenderPass
 {
 public:
   static vtkBlinnPhongPass* New();

@@ -36,7 +36,6 @@
 #define vtkShadingReference_h
 
 #include "vtkBlinnPhongCore.h"
-#include "vtkShadingModule.h" // for export macro
 
 #include <glm/glm.hpp>
 
@@ -112,7 +111,7 @@ struct ReferenceScene
   double AODistance = 0.0;
 };
 
-class VTKSHADING_EXPORT ReferenceRenderer
+class ReferenceRenderer
 {
 public:
   ReferenceRenderer();

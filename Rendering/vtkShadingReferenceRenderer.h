@@ -29,14 +29,14 @@
 
 #include "vtkBlinnPhongPass.h" // for the frequency and falloff constants
 #include "vtkObject.h"
-#include "vtkShadingModule.h" // for export macro
+#include "vtkShadingRenderingModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 
 class vtkImageData;
 class vtkRenderer;
 
-class VTKSHADING_EXPORT vtkShadingReferenceRenderer : public vtkObject
+class VTKSHADINGRENDERING_EXPORT vtkShadingReferenceRenderer : public vtkObject
 {
 public:
   static vtkShadingReferenceRenderer* New();

@@ -13,7 +13,7 @@
 #define vtkShadingSceneLights_h
 
 #include "vtkBlinnPhongCore.h"
-#include "vtkShadingModule.h" // for export macro
+#include "vtkShadingRenderingModule.h" // for export macro
 #include "vtkShadingReference.h"
 #include "vtkType.h"
 
@@ -61,7 +61,7 @@ struct SceneMesh
  * DiffuseColor (diffuse) and x SpecularColor (specular); positional lights fall off by
  * `falloff`; positional lights with a cone angle below 90 degrees are spots, as in VTK.
  */
-VTKSHADING_EXPORT std::vector<SceneLight> Lights(
+VTKSHADINGRENDERING_EXPORT std::vector<SceneLight> Lights(
   vtkRenderer* renderer, vtkShadingCore::Falloff falloff);
 
 /**
@@ -69,7 +69,7 @@ VTKSHADING_EXPORT std::vector<SceneLight> Lights(
  * vtkPolyData with points, in the order of the renderer's actor collection (their pipelines are
  * updated first, as a render would).
  */
-VTKSHADING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
+VTKSHADINGRENDERING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
 
 /**
  * Appends each of `sources` to `meshes` as triangles in world coordinates: points through the
@@ -77,7 +77,7 @@ VTKSHADING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
  * normal is used), polygons fanned (0, k, k+1), strips split, and the vtkProperty's material
  * (SPECULAR_POWER() key of vtkBlinnPhongPass included). Sets each source's PolygonTriangles.
  */
-VTKSHADING_EXPORT void ReferenceMeshes(
+VTKSHADINGRENDERING_EXPORT void ReferenceMeshes(
   std::vector<SceneMesh>& sources, std::vector<vtkShadingCore::ReferenceMesh>& meshes);
 
 } // namespace vtkShadingScene

@@ -7,14 +7,30 @@ target_include_directories(vtkshading_testcommon INTERFACE "${CMAKE_CURRENT_SOUR
 target_compile_definitions(vtkshading_testcommon INTERFACE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}")
 
+# Tests of the VTK-free cores: they link the core libraries alone (no VTK on their include path
+# or link line), so a VTK include in a core header breaks their build.
+set(_vtkshading_core_tests
+  TestNormalsCore:vtkShadingNormalsCore
+  TestBlinnPhongCore:vtkShadingRenderingCore
+  TestShadingMath:vtkShadingRenderingCore
+  TestShadingReference:vtkShadingRenderingCore
+  TestShadingReferenceShadows:vtkShadingRenderingCore)
+foreach (_entry IN LISTS _vtkshading_core_tests)
+  string(REPLACE ":" ";" _parts "${_entry}")
+  list(GET _parts 0 _test)
+  list(GET _parts 1 _core)
+  add_executable(${_test} Cxx/${_test}.cxx)
+  target_link_libraries(${_test} PRIVATE ${_core} GTest::gtest_main)
+  target_compile_options(${_test} PRIVATE -ffp-contract=off)
+  add_test(NAME ${_test} COMMAND ${_test})
+  set_tests_properties(${_test} PROPERTIES LABELS "unit")
+endforeach ()
+
+# Tests of the VTK classes.
 set(_vtkshading_unit_tests
-  TestNormalsCore
   TestVertexNormals
   TestVertexNormalsHardCases
-  TestBlinnPhongCore
-  TestShadingReference
-  TestShadingReferenceRenderer
-  TestShadingReferenceShadows)
+  TestShadingReferenceRenderer)
 foreach (_test IN LISTS _vtkshading_unit_tests)
   add_executable(${_test} Cxx/${_test}.cxx)
   target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon
