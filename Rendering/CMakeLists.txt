@@ -1,21 +1,34 @@
-# vtkShading::Rendering (described by Rendering/vtk.module).
+# vtkShading::Rendering (described by Rendering/vtk.module). The file map is in ARCHITECTURE.md.
 
-# The VTK-free core (TTK's base-library habit): the Blinn-Phong model (vtkBlinnPhongCore.h, GLM),
-# the small float and sampling helpers, and the ray service over Embree. A static library that
-# links no VTK and has no VTK headers on its include path, so the build enforces the separation;
-# position-independent, for the module's shared library.
+# The VTK-free core (TTK's base-library habit): the Blinn-Phong model, the enums, the float and
+# sampling helpers, the ray service over Embree and the CPU reference's image loop. A static
+# library that links no VTK and has no VTK headers on its include path, so the build enforces
+# the separation (its tests link it alone); position-independent, for the module's library.
 add_library(vtkShadingRenderingCore STATIC
+  vtkBlinnPhongCore.h
+  vtkShadingEnums.h
+  vtkShadingFloat.h
+  vtkShadingSampling.h
+  vtkShadingRayService.h
+  vtkShadingRayService.cxx
+  vtkShadingReference.h
   vtkShadingReference.cxx)
 set_target_properties(vtkShadingRenderingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vtkShadingRenderingCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(vtkShadingRenderingCore PUBLIC glm::glm PRIVATE embree)
+# Determinism: no contraction into FMA, so every thread and inlined copy rounds the same way.
 target_compile_options(vtkShadingRenderingCore PRIVATE -ffp-contract=off)
 
-# The model's GLSL twin, as strings (VTK's Rendering/OpenGL2 habit).
+# The GLSL of the pass, as C strings (VTK's Rendering/OpenGL2 habit); vtkBlinnPhongModel.glsl is
+# the one twin of vtkBlinnPhongCore.h.
 set(_vtkshading_glsl_sources)
 set(_vtkshading_glsl_headers)
-foreach (_glsl IN ITEMS )
+foreach (_glsl IN ITEMS
+    vtkBlinnPhongModel
+    vtkBlinnPhongFragmentDec
+    vtkBlinnPhongFaceNormalFS
+    vtkBlinnPhongTriangleGS)
   vtk_encode_string(
     INPUT "glsl/${_glsl}.glsl"
     HEADER_OUTPUT _vtkshading_glsl_header
@@ -27,13 +40,24 @@ endforeach ()
 vtk_module_add_module(vtkShading::Rendering
   CLASSES
     vtkBlinnPhongPass
+    vtkShadingActorKeys
     vtkShadingReferenceRenderer
+  NOWRAP_HEADERS
+    vtkShadingEnums.h
   SOURCES
-    vtkShadingSceneLights.cxx
+    vtkShadingSceneReader.cxx
+    vtkBlinnPhongScenePlan.cxx
+    vtkBlinnPhongLightUniforms.cxx
+    vtkBlinnPhongShaderBuilder.cxx
+    vtkBlinnPhongVisibilityStage.cxx
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
-    vtkBlinnPhongGLSL.h
-    vtkShadingSceneLights.h
+    vtkShadingSceneReader.h
+    vtkBlinnPhongScenePlan.h
+    vtkBlinnPhongLightUniforms.h
+    vtkBlinnPhongMapperAccess.h
+    vtkBlinnPhongShaderBuilder.h
+    vtkBlinnPhongVisibilityStage.h
     ${_vtkshading_glsl_headers})
 vtk_module_link(vtkShading::Rendering PRIVATE vtkShadingRenderingCore)
 vtk_module_compile_options(vtkShading::Rendering PRIVATE -ffp-contract=off)

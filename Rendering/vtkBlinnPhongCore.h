@@ -29,6 +29,8 @@
 #ifndef vtkBlinnPhongCore_h
 #define vtkBlinnPhongCore_h
 
+#include "vtkShadingEnums.h"
+
 #include <glm/glm.hpp>
 
 #include <cmath>
@@ -36,12 +38,6 @@
 
 namespace vtkShadingCore
 {
-
-enum class Falloff : int
-{
-  InverseSquare = 0, ///< the seed's physical 1/r^2
-  VTKAttenuation = 1 ///< 1 / (c0 + c1 r + c2 r^2) with the light's attenuation values
-};
 
 struct BlinnPhongLight
 {

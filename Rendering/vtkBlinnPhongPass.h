@@ -79,12 +79,14 @@
  * frequency used before does not increase it.
  *
  * The shading model lives in the VTK-free header vtkBlinnPhongCore.h; the GLSL in
- * vtkBlinnPhongGLSL.h.
+ * glsl/vtkBlinnPhongModel.glsl (its one twin); the stages of a frame are in their own files
+ * (ARCHITECTURE.md).
  */
 #ifndef vtkBlinnPhongPass_h
 #define vtkBlinnPhongPass_h
 
 #include "vtkOpenGLRenderPass.h"
+#include "vtkShadingEnums.h"           // for the frequency and falloff values
 #include "vtkShadingRenderingModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
@@ -100,17 +102,21 @@ public:
   vtkTypeMacro(vtkBlinnPhongPass, vtkOpenGLRenderPass);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The shading frequencies (vtkShadingCore::ShadingFrequency's values).
   enum FrequencyType
   {
-    FACE = 0,
-    VERTEX = 1,
-    FRAGMENT = 2
+    FACE = static_cast<int>(vtkShadingCore::ShadingFrequency::Face),
+    VERTEX = static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex),
+    FRAGMENT = static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment)
   };
 
+  /// The falloff laws of positional lights (vtkShadingCore::Falloff's values).
   enum FalloffType
   {
-    INVERSE_SQUARE = 0, ///< 1 / max(r^2, MinimumDistance^2)
-    VTK_ATTENUATION = 1 ///< 1 / (c0 + c1 r + c2 r^2), vtkLight::GetAttenuationValues()
+    /// 1 / max(r^2, MinimumDistance^2)
+    INVERSE_SQUARE = static_cast<int>(vtkShadingCore::Falloff::InverseSquare),
+    /// 1 / (c0 + c1 r + c2 r^2), vtkLight::GetAttenuationValues()
+    VTK_ATTENUATION = static_cast<int>(vtkShadingCore::Falloff::VTKAttenuation)
   };
 
   /// Maximum number of lights (switched on) that are evaluated; further lights are ignored.
@@ -194,11 +200,12 @@ public:
    * Number of times this pass rewrote a shader program's source (a memoized rewrite, e.g. when a
    * frequency used before is selected again, does not count).
    */
-  vtkGetMacro(NumberOfShaderBuilds, vtkIdType);
+  vtkIdType GetNumberOfShaderBuilds();
 
   /**
    * Actor key (in vtkActor::GetPropertyKeys()): a specular power p >= 0 that replaces the
    * vtkProperty's SpecularPower (which VTK clamps to [0, 128]). Use SetActorSpecularPower().
+   * It is vtkShadingActorKeys::SPECULAR_POWER().
    */
   static vtkInformationDoubleKey* SPECULAR_POWER();
 
@@ -247,7 +254,6 @@ protected:
   int Frequency = FRAGMENT;
   int Falloff = INVERSE_SQUARE;
   double MinimumDistance = 1e-6;
-  vtkIdType NumberOfShaderBuilds = 0;
   vtkTimeStamp ShaderStageTime;
   int AmbientOcclusionSamples = 0;
   double AmbientOcclusionDistance = 0.0;

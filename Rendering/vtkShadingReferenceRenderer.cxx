@@ -4,7 +4,6 @@
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkAlgorithm.h"
-#include "vtkBlinnPhongPass.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -23,18 +22,12 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShadingReference.h"
-#include "vtkShadingSceneLights.h"
+#include "vtkShadingSceneReader.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 
 vtkStandardNewMacro(vtkShadingReferenceRenderer);
-
-// The VTK classes' frequency constants are the core's frequencies.
-static_assert(static_cast<int>(vtkShadingCore::ShadingFrequency::Face) == vtkBlinnPhongPass::FACE &&
-    static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex) == vtkBlinnPhongPass::VERTEX &&
-    static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment) == vtkBlinnPhongPass::FRAGMENT,
-  "frequency constants differ");
 
 namespace
 {
@@ -108,16 +101,20 @@ bool vtkShadingReferenceRenderer::Render(
   scene.AODistance = this->AmbientOcclusionDistance;
   scene.Background = V3(ren->GetBackground());
 
-  const vtkShadingCore::Falloff falloff = this->Falloff == vtkBlinnPhongPass::VTK_ATTENUATION
-    ? vtkShadingCore::Falloff::VTKAttenuation
-    : vtkShadingCore::Falloff::InverseSquare;
+  const vtkShadingCore::Falloff falloff = static_cast<vtkShadingCore::Falloff>(this->Falloff);
   for (const vtkShadingScene::SceneLight& sl : vtkShadingScene::Lights(ren, falloff))
   {
     scene.Lights.push_back(sl.Light);
   }
 
   vtkShadingCore::ReferenceRenderer renderer;
-  renderer.SetScene(scene);
+  renderer.GetRayService().SetErrorHandler(
+    [this](const std::string& message) { vtkErrorMacro(<< message); });
+  if (!renderer.SetScene(scene))
+  {
+    vtkErrorMacro(<< "The ray-traced scene could not be built.");
+    return false;
+  }
   ++this->NumberOfBVHBuilds;
   vtkShadingCore::ReferenceCamera rc;
   rc.Position = V3(cam->GetPosition());
@@ -156,9 +153,11 @@ bool vtkShadingReferenceRenderer::Render(
 void vtkShadingReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Frequency: " << vtkBlinnPhongPass::GetFrequencyAsString(this->Frequency) << "\n";
+  os << indent << "Frequency: " << vtkShadingCore::FrequencyName(this->Frequency) << "\n";
   os << indent << "Falloff: "
-     << (this->Falloff == vtkBlinnPhongPass::VTK_ATTENUATION ? "VTKAttenuation" : "InverseSquare")
+     << (this->Falloff == static_cast<int>(vtkShadingCore::Falloff::VTKAttenuation)
+            ? "VTKAttenuation"
+            : "InverseSquare")
      << "\n";
   os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";

@@ -27,8 +27,8 @@
 #ifndef vtkShadingReferenceRenderer_h
 #define vtkShadingReferenceRenderer_h
 
-#include "vtkBlinnPhongPass.h" // for the frequency and falloff constants
 #include "vtkObject.h"
+#include "vtkShadingEnums.h"           // for the frequency and falloff values
 #include "vtkShadingRenderingModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
@@ -44,19 +44,21 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Shading frequency, one of vtkBlinnPhongPass's (FACE, VERTEX, FRAGMENT). Default FRAGMENT.
-  vtkSetClampMacro(Frequency, int, vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::FRAGMENT);
+  /// Shading frequency: vtkBlinnPhongPass's FACE, VERTEX or FRAGMENT (the values of
+  /// vtkShadingCore::ShadingFrequency). Default FRAGMENT.
+  vtkSetClampMacro(Frequency, int, static_cast<int>(vtkShadingCore::ShadingFrequency::Face),
+    static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment));
   vtkGetMacro(Frequency, int);
-  void SetFrequencyToFace() { this->SetFrequency(vtkBlinnPhongPass::FACE); }
-  void SetFrequencyToVertex() { this->SetFrequency(vtkBlinnPhongPass::VERTEX); }
-  void SetFrequencyToFragment() { this->SetFrequency(vtkBlinnPhongPass::FRAGMENT); }
+  void SetFrequencyToFace() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Face)); }
+  void SetFrequencyToVertex() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex)); }
+  void SetFrequencyToFragment() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment)); }
   ///@}
 
   ///@{
   /// Falloff of positional lights, one of vtkBlinnPhongPass's (INVERSE_SQUARE, VTK_ATTENUATION).
   /// Default INVERSE_SQUARE (the seed's 1/r^2).
-  vtkSetClampMacro(
-    Falloff, int, vtkBlinnPhongPass::INVERSE_SQUARE, vtkBlinnPhongPass::VTK_ATTENUATION);
+  vtkSetClampMacro(Falloff, int, static_cast<int>(vtkShadingCore::Falloff::InverseSquare),
+    static_cast<int>(vtkShadingCore::Falloff::VTKAttenuation));
   vtkGetMacro(Falloff, int);
   ///@}
 
@@ -106,8 +108,8 @@ protected:
   vtkShadingReferenceRenderer();
   ~vtkShadingReferenceRenderer() override;
 
-  int Frequency = vtkBlinnPhongPass::FRAGMENT;
-  int Falloff = vtkBlinnPhongPass::INVERSE_SQUARE;
+  int Frequency = static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment);
+  int Falloff = static_cast<int>(vtkShadingCore::Falloff::InverseSquare);
   int NumberOfBVHBuilds = 0;
   bool Shadows = false;
   int AmbientOcclusionSamples = 0;

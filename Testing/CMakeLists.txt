@@ -2,8 +2,11 @@ find_package(GTest REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 FiltersCore FiltersGeneral FiltersSources FiltersModeling IOPLY
   CommonTransforms)
 
+# vtkshading_testcommon: the tests' own helpers (Common/vtkShadingTestUtilities.h) and, through
+# vtkshading_examples_common, the helpers they share with the examples (timing, analytic meshes).
 add_library(vtkshading_testcommon INTERFACE)
 target_include_directories(vtkshading_testcommon INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_link_libraries(vtkshading_testcommon INTERFACE vtkshading_examples_common)
 target_compile_definitions(vtkshading_testcommon INTERFACE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}")
 
@@ -12,7 +15,9 @@ target_compile_definitions(vtkshading_testcommon INTERFACE
 set(_vtkshading_core_tests
   TestNormalsCore:vtkShadingNormalsCore
   TestBlinnPhongCore:vtkShadingRenderingCore
-  TestShadingMath:vtkShadingRenderingCore
+  TestShadingFloat:vtkShadingRenderingCore
+  TestShadingSampling:vtkShadingRenderingCore
+  TestShadowsBruteForce:vtkShadingRenderingCore
   TestShadingReference:vtkShadingRenderingCore
   TestShadingReferenceShadows:vtkShadingRenderingCore)
 foreach (_entry IN LISTS _vtkshading_core_tests)

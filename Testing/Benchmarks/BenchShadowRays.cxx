@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * vtkshading-bench-rays: throughput of the shadow stage of vtkBlinnPhongPass (the CPU
- * ReferenceRenderer::ComputeVisibility over the shading points, in vtkSMPTools::For, as
+ * RayService::ComputeVisibility over the shading points, in vtkSMPTools::For, as
  * vtkBlinnPhongPass::TraceVisibility runs it) against raw Embree on the same rays, in one run.
  *
  * Scene: the shipped bunny, Loop-subdivided twice (58.8 k triangles) with vtkVertexNormals
  * normals, on a triangulated 90 x 90 ground plane (16.2 k triangles), lit by two positional
  * lights above it, shadows on. The shading points are those of the Fragment frequency: one
- * primary ray per pixel centre of a W x H image (ReferenceRenderer::FragmentShadePoints), the
+ * primary ray per pixel centre of a W x H image (RayService::TracePrimary), the
  * points that hit kept.
  *
  * Figures (medians of repeated runs):
- *   - BVH build: ReferenceRenderer::SetScene (and, for context, a plain Embree scene of the
+ *   - BVH build: RayService::SetScene (and, for context, a plain Embree scene of the
  *     same float vertices at the same build quality);
- *   - primary rays: FragmentShadePoints a row at a time (rtcIntersect1M), as the pass;
+ *   - primary rays: TracePrimary a row at a time (rtcIntersect1M), as the pass;
  *   - stage: the batched ComputeVisibility over all shading points, blocks of M points per call
  *     (their rays traced with rtcOccluded1M), as the pass; and one point per call, for context;
- *   - raw rtcOccluded1M: the same occlusion rays (from ReferenceRenderer::OcclusionRays),
+ *   - raw rtcOccluded1M: the same occlusion rays (from vtkShadingCore::OcclusionRays),
  *     precomputed as RTCRay arrays and traced in chunks of M rays in vtkSMPTools::For, on a plain
  *     Embree scene of the same re-centred vertices; with the incoherent (default) and the
  *     coherent context flag;
@@ -28,7 +28,8 @@
  *
  * Usage: vtkshading-bench-rays [--quick] [--size N] [--reps N] [--chunk M] [--threads N]
  */
-#include "vtkShadingReference.h"
+#include "vtkShadingFloat.h"
+#include "vtkShadingRayService.h"
 #include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 
@@ -61,7 +62,7 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
-using vtkShadingCore::ReferenceRenderer;
+using vtkShadingCore::RayService;
 using vtkShadingTest::CPUModel;
 using vtkShadingTest::Median;
 using vtkShadingTest::TimeMs;
@@ -297,7 +298,7 @@ int main(int argc, char* argv[])
   }
 
   // BVH build: SetScene, median of 5 (after one warm-up build).
-  ReferenceRenderer tracer;
+  RayService tracer;
   tracer.SetScene(scene);
   std::vector<double> builds;
   for (int r = 0; r < (quick ? 2 : 5); ++r)
@@ -330,8 +331,8 @@ int main(int argc, char* argv[])
   const glm::dvec3 f = glm::normalize(focal - eye);
   const glm::dvec3 right = glm::normalize(glm::cross(f, glm::dvec3(0.0, 1.0, 0.0)));
   const glm::dvec3 up = glm::cross(right, f);
-  const double tanHalf = std::tan(0.5 * 40.0 * 3.14159265358979323846 / 180.0);
-  std::vector<ReferenceRenderer::ShadePoint> pixelPoints(static_cast<size_t>(w) * h);
+  const double tanHalf = std::tan(0.5 * vtkShadingCore::Radians(40.0));
+  std::vector<vtkShadingCore::ShadePoint> pixelPoints(static_cast<size_t>(w) * h);
   std::vector<unsigned char> pixelHit(pixelPoints.size(), 0);
   std::atomic<long long> primary(0);
   // As vtkBlinnPhongPass::TraceVisibility: a row of primary rays at a time (rtcIntersect1M).
@@ -341,9 +342,9 @@ int main(int argc, char* argv[])
       vtkSMPTools::For(0, h,
         [&](vtkIdType j0, vtkIdType j1)
         {
-          ReferenceRenderer::RayCounts c;
+          vtkShadingCore::RayCounts c;
           std::vector<glm::dvec3> origins(w, eye), directions(w);
-          std::vector<uint64_t> keys(w);
+          std::vector<vtkShadingCore::PrimaryHit> hits(w);
           for (vtkIdType j = j0; j < j1; ++j)
           {
             for (int i = 0; i < w; ++i)
@@ -351,16 +352,23 @@ int main(int argc, char* argv[])
               const double x = (2.0 * (i + 0.5) / w - 1.0) * tanHalf;
               const double y = (2.0 * (j + 0.5) / h - 1.0) * tanHalf;
               directions[i] = glm::normalize(f + x * right + y * up);
-              keys[i] = static_cast<uint64_t>(static_cast<size_t>(j) * w + i) | (uint64_t(1) << 63);
             }
             const size_t row = static_cast<size_t>(j) * w;
-            tracer.FragmentShadePoints(origins.data(), directions.data(), keys.data(), w,
-              pixelPoints.data() + row, pixelHit.data() + row, c);
+            tracer.TracePrimary(origins.data(), directions.data(), w, hits.data(), c);
+            for (int i = 0; i < w; ++i)
+            {
+              if (hits[i].Mesh >= 0)
+              {
+                const uint64_t key = static_cast<uint64_t>(row + i) | (uint64_t(1) << 63);
+                pixelPoints[row + i] = tracer.FragmentShadePoint(hits[i], eye, key);
+                pixelHit[row + i] = 1;
+              }
+            }
           }
           primary += c.Primary;
         });
     });
-  std::vector<ReferenceRenderer::ShadePoint> points;
+  std::vector<vtkShadingCore::ShadePoint> points;
   points.reserve(pixelPoints.size());
   for (size_t k = 0; k < pixelPoints.size(); ++k)
   {
@@ -378,13 +386,13 @@ int main(int argc, char* argv[])
   std::vector<size_t> slots;
   rays.reserve(points.size() * scene.Lights.size());
   slots.reserve(rays.capacity());
-  ReferenceRenderer::RayCounts rawCounts;
-  std::vector<ReferenceRenderer::OcclusionRay> pointRays;
+  vtkShadingCore::RayCounts rawCounts;
+  std::vector<vtkShadingCore::OcclusionRay> pointRays;
   for (size_t p = 0; p < points.size(); ++p)
   {
     pointRays.clear();
     tracer.OcclusionRays(points[p], pointRays, rawCounts);
-    for (const ReferenceRenderer::OcclusionRay& o : pointRays)
+    for (const vtkShadingCore::OcclusionRay& o : pointRays)
     {
       RTCRay ray;
       ray.org_x = o.Origin[0];
@@ -425,7 +433,7 @@ int main(int argc, char* argv[])
         vtkSMPTools::For(0, nPoints,
           [&](vtkIdType p0, vtkIdType p1)
           {
-            ReferenceRenderer::RayCounts c;
+            vtkShadingCore::RayCounts c;
             std::vector<float*> out(block);
             for (vtkIdType p = p0; p < p1; p += static_cast<vtkIdType>(block))
             {
@@ -521,11 +529,11 @@ int main(int argc, char* argv[])
   };
   auto rowS = [](const char* name, const std::string& v)
   { std::printf("| %-44s | %16s |\n", name, v.c_str()); };
-  rowF("BVH build, ReferenceRenderer::SetScene (ms)", buildMs, "%.2f");
+  rowF("BVH build, RayService::SetScene (ms)", buildMs, "%.2f");
   rowF("BVH build, plain Embree scene (ms)", rawBuildMs, "%.2f");
   rowS("shading points (pixels hit)", std::to_string(points.size()));
   rowS("shadow rays (stage RayCounts)", std::to_string(stageRays));
-  rowS("shadow rays (raw, ReferenceRenderer::OcclusionRays)", std::to_string(nRays));
+  rowS("shadow rays (raw, vtkShadingCore::OcclusionRays)", std::to_string(nRays));
   rowS("skipped non-finite rays (stage / raw)",
     std::to_string(stageSkipped) + " / " + std::to_string(rawSkipped));
   rowS("occluded rays (stage)", std::to_string(stageOccluded));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The CPU reference renderer: frequency semantics on pixels, agreement with the model, hard cases.
 #include "vtkBlinnPhongCore.h"
+#include "vtkShadingFloat.h"
 #include "vtkShadingReference.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@ using glm::dvec3;
 
 namespace
 {
-const double kPi = 3.14159265358979323846;
+const double kPi = vtkShadingCore::Pi;
 
 // A UV sphere with exact vertex normals (pole fans, vtkSphereSource order).
 ReferenceMesh UVSphere(int nTheta, int nPhi, double radius = 1.0, dvec3 center = dvec3(0.0))

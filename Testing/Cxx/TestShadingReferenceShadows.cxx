@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Shadows, ambient occlusion and falloff in the CPU reference renderer.
 #include "vtkBlinnPhongCore.h"
+#include "vtkShadingFloat.h"
 #include "vtkShadingReference.h"
 
 #include <gtest/gtest.h>
@@ -112,7 +113,7 @@ TEST(ReferenceShadows, AnOccluderCastsAShadowAndContactShadowsExist)
   scene.Shadows = true;
   ReferenceRenderer r;
   r.SetScene(scene);
-  ReferenceRenderer::ShadePoint sp;
+  ShadePoint sp;
   sp.Mesh = 0;
   sp.N = sp.Ng = dvec3(0, 0, 1);
   const dvec3 eye(0, -6, 6);
@@ -139,7 +140,7 @@ TEST(ReferenceShadows, NoAcneAndNoLeaksFarFromTheOrigin)
     const dvec3 u = glm::normalize(dvec3(1.0, 0.0, 0.577)) * 3.0, v(0.0, 3.0, 0.0);
     const dvec3 n = glm::normalize(glm::cross(u, v));
     const dvec3 along = glm::normalize(u);
-    const double a = 1.0 * 3.14159265358979 / 180.0;
+    const double a = Radians(1.0);
     BlinnPhongLight sun;
     sun.ToLight = glm::normalize(std::cos(a) * along + std::sin(a) * n);
     ReferenceScene scene;
@@ -172,7 +173,7 @@ TEST(ReferenceShadows, NoAcneAndNoLeaksFarFromTheOrigin)
     two.Shadows = true;
     ReferenceRenderer r2;
     r2.SetScene(two);
-    ReferenceRenderer::ShadePoint sp;
+    ShadePoint sp;
     sp.Mesh = 0;
     sp.N = sp.Ng = n;
     ReferenceImage img;
@@ -207,7 +208,7 @@ TEST(ReferenceShadows, AmbientOcclusionIsReproducibleAndDarkensCorners)
   const ReferenceImage b = r.Render(cam, 64, 64, ShadingFrequency::Fragment);
   EXPECT_EQ(a.RGB, b.RGB);
   EXPECT_GT(a.AORays, 0);
-  ReferenceRenderer::ShadePoint sp;
+  ShadePoint sp;
   sp.Mesh = 0;
   sp.N = sp.Ng = dvec3(0, 0, 1);
   ReferenceImage img;
@@ -231,7 +232,7 @@ TEST(ReferenceShadows, PointLightFallsOffAsInverseSquare)
   scene.Lights = { PointLight({ 0, 0, h }, 0.5) };
   ReferenceRenderer r;
   r.SetScene(scene);
-  ReferenceRenderer::ShadePoint sp;
+  ShadePoint sp;
   sp.Mesh = 0;
   sp.N = sp.Ng = dvec3(0, 0, 1);
   ReferenceImage img;
@@ -280,9 +281,12 @@ TEST(ReferenceShadows, NonFinitePointsAreNeverTraced)
   // Embree drops the non-finite triangles, so no primary ray hits them; the GPU pass still
   // shades their vertices (Vertex frequency): the visibility of such a point is finite, in
   // [0, 1], and its rays are counted as skipped.
-  ReferenceRenderer::RayCounts counts;
-  std::vector<float> vis(r.GetVisibilityStride(), -1.0f);
-  r.ComputeVisibility(r.VertexShadePoint(1, 4, false, dvec3(0, 0, 1)), vis.data(), counts);
+  RayCounts counts;
+  const RayService& rays = r.GetRayService();
+  std::vector<float> vis(rays.GetVisibilityStride(), -1.0f);
+  const ShadePoint sp = rays.VertexShadePoint(1, 4, false, dvec3(0, 0, 1));
+  float* out = vis.data();
+  rays.ComputeVisibility(&sp, &out, 1, counts);
   for (float v : vis)
   {
     EXPECT_GE(v, 0.0f);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkVertexNormals: API, accuracy against analytic normals, cell types, determinism, caching.
-#include "vtkShadingTestMeshes.h"
+#include "vtkShadingAnalyticMeshes.h"
 #include "vtkShadingTestUtilities.h"
 #include "vtkVertexNormals.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkVertexNormals on hard cases: degenerate and sliver faces, cancellation, huge and tiny
 // coordinates, non-manifold edges, mixed winding, and bad input.
-#include "vtkShadingTestMeshes.h"
+#include "vtkShadingAnalyticMeshes.h"
 #include "vtkShadingTestUtilities.h"
 #include "vtkVertexNormals.h"
 

@@ -1,31 +1,4 @@
-// SPDX-License-Identifier: BSD-3-Clause
-/**
- * @file   vtkBlinnPhongGLSL.h
- * @brief  GLSL of vtkBlinnPhongPass: the twin of vtkShadingCore::BlinnPhong (vtkBlinnPhongCore.h).
- *
- * Everything is in view coordinates (VC, eye at the origin). The functions follow the core line
- * by line with the same defined values for the hard cases:
- * - where n.l <= 0 a light adds neither diffuse nor specular;
- * - l = -v: the specular term is 0 (|l + v|^2 <= 1e-12, the float analogue of the core's 1e-24);
- * - p = 0: the power term is 1 wherever n.l > 0; n.h <= 0 with p > 0 gives 0 (pow is never called
- *   with x <= 0); large p underflows to 0;
- * - r^2 clamped below at MinimumDistance^2; a light exactly at the point adds nothing;
- * - the displayed value is clamped to [0, 1] and a NaN maps to 0.
- *
- * Internal header of vtkBlinnPhongPass (not installed as API).
- */
-#ifndef vtkBlinnPhongGLSL_h
-#define vtkBlinnPhongGLSL_h
 
-namespace vtkBlinnPhongGLSL
-{
-
-/// Light uniforms and the model's functions (inserted into the stage that evaluates the model).
-/// The pass defines in front of this text, from its per-frame plan of the scene:
-/// BP_MAX_LIGHTS, BP_NUMBER_OF_LIGHTS (the loop bound), and only for the terms the scene needs
-/// BP_SPECULAR, BP_POSITIONAL (with BP_FALLOFF_VTK for VTK's attenuation), BP_SPOT, BP_SHADOWS
-/// and BP_AO. Without them the code of that term is not in the shader at all.
-static const char* const ModelDeclarations = R"GLSL(
 // ---- vtkBlinnPhongPass: Blinn-Phong model (twin of vtkBlinnPhongCore.h) ----
 uniform vec3 bpLightToLight[BP_MAX_LIGHTS];       // VC unit vector towards a directional light
 uniform vec3 bpLightDiffuseI[BP_MAX_LIGHTS];      // intensity x diffuse colour
@@ -237,38 +210,3 @@ float bpAmbientVisibility(int visPoint)
   return 1.0;
 #endif
 }
-)GLSL";
-
-/// Fragment shader declarations that every variant needs.
-static const char* const FragmentDeclarations = R"GLSL(
-uniform vec3 bpAmbientLight; // vtkRenderer::GetAmbient()
-// The displayed value: each channel clamped to [0, 1], NaN to 0.
-vec3 bpClamp01(vec3 c)
-{
-  return vec3(c.r > 0.0 ? min(c.r, 1.0) : 0.0, c.g > 0.0 ? min(c.g, 1.0) : 0.0,
-    c.b > 0.0 ? min(c.b, 1.0) : 0.0);
-}
-// A unit normal, or `fallback` when n has (almost) no length.
-vec3 bpSafeNormalize(vec3 n, vec3 fallback)
-{
-  float l2 = dot(n, n);
-  return (l2 > 1.0e-20 && l2 < 1.0e30) ? n * inversesqrt(l2) : fallback;
-}
-)GLSL";
-
-/// Fragment: face normal from the derivatives of the VC position, facing the eye (uniform flow).
-static const char* const FragmentFaceNormal = R"GLSL(
-  vec3 bpFaceNormalVC = cross(dFdx(vertexVC.xyz), dFdy(vertexVC.xyz));
-  {
-    float bpFL2 = dot(bpFaceNormalVC, bpFaceNormalVC);
-    bpFaceNormalVC = bpFL2 > 0.0 ? bpFaceNormalVC * inversesqrt(bpFL2) : vec3(0.0, 0.0, 1.0);
-    if (cameraParallel == 1 ? bpFaceNormalVC.z < 0.0 : dot(bpFaceNormalVC, vertexVC.xyz) > 0.0)
-    {
-      bpFaceNormalVC = -bpFaceNormalVC;
-    }
-  }
-)GLSL";
-
-} // namespace vtkBlinnPhongGLSL
-
-#endif

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkShadingSceneLights.h"
+#include "vtkShadingSceneReader.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkAlgorithm.h"
-#include "vtkBlinnPhongPass.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -22,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShadingActorKeys.h"
 
 #include <algorithm>
 #include <cmath>
@@ -185,12 +185,42 @@ void AddMesh(vtkActor* actor, vtkPolyData* pd, vtkMatrix4x4* m, SceneMesh& sourc
   mesh.Material.Power = prop->GetSpecularPower();
   // vtkProperty clamps SpecularPower to [0, 128]; the pass's actor key lifts that limit.
   vtkInformation* keys = actor->GetPropertyKeys();
-  if (keys && keys->Has(vtkBlinnPhongPass::SPECULAR_POWER()))
+  if (keys && keys->Has(vtkShadingActorKeys::SPECULAR_POWER()))
   {
-    mesh.Material.Power = keys->Get(vtkBlinnPhongPass::SPECULAR_POWER());
+    mesh.Material.Power = keys->Get(vtkShadingActorKeys::SPECULAR_POWER());
   }
   meshes.push_back(std::move(mesh));
 }
+}
+
+SceneMaterials Materials(vtkRenderer* renderer)
+{
+  SceneMaterials result;
+  const double* ia = renderer->GetAmbient();
+  const bool sceneAmbient = ia[0] != 0.0 || ia[1] != 0.0 || ia[2] != 0.0;
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    if (!a->GetVisibility())
+    {
+      continue;
+    }
+    for (vtkProperty* p : { a->GetProperty(), a->GetBackfaceProperty() })
+    {
+      if (!p || !p->GetLighting())
+      {
+        continue;
+      }
+      result.AnySurface = true;
+      const double* sc = p->GetSpecularColor();
+      result.Ambient = result.Ambient || (sceneAmbient && p->GetAmbient() > 0.0);
+      result.Specular = result.Specular ||
+        (p->GetSpecular() > 0.0 && (sc[0] > 0.0 || sc[1] > 0.0 || sc[2] > 0.0));
+    }
+  }
+  return result;
 }
 
 std::vector<SceneMesh> Meshes(vtkRenderer* renderer)

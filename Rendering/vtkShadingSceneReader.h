@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file   vtkShadingSceneLights.h
- * @brief  A vtkRenderer's lights and lit meshes as the shading model (vtkBlinnPhongCore.h) and
- *         the ray tracer (vtkShadingReference.h) see them.
+ * @file   vtkShadingSceneReader.h
+ * @brief  The scene reader: a vtkRenderer's lights, lit meshes and materials as the shading model
+ *         (vtkBlinnPhongCore.h) and the ray service (vtkShadingRayService.h) see them.
  *
- * The one place that reads a VTK scene for vtkShading: vtkBlinnPhongPass (which moves the lights
- * to view coordinates for its uniforms and traces shadows in the meshes) and
- * vtkShadingReferenceRenderer (which shades in world coordinates) both call it, so the GPU and
- * the CPU reference see the same lights and the same triangles.
+ * The one place that reads a VTK scene for vtkShading: vtkBlinnPhongPass (its scene plan, its
+ * light uniforms in view coordinates and its ray-traced meshes), vtkShadingReferenceRenderer
+ * (which shades in world coordinates) and the study all call it, so the GPU and the CPU
+ * reference see the same lights, the same triangles and the same materials. Private to the
+ * module (not installed).
  */
-#ifndef vtkShadingSceneLights_h
-#define vtkShadingSceneLights_h
+#ifndef vtkShadingSceneReader_h
+#define vtkShadingSceneReader_h
 
 #include "vtkBlinnPhongCore.h"
 #include "vtkShadingRenderingModule.h" // for export macro
-#include "vtkShadingReference.h"
+#include "vtkShadingRayService.h"
 #include "vtkType.h"
 
 #include <algorithm> // for std::equal
@@ -64,6 +65,19 @@ struct SceneMesh
 VTKSHADINGRENDERING_EXPORT std::vector<SceneLight> Lights(
   vtkRenderer* renderer, vtkShadingCore::Falloff falloff);
 
+/// What the lit props of a renderer ask of the model (the scene plan's inputs).
+struct SceneMaterials
+{
+  bool AnySurface = false; ///< some visible actor has a lit property
+  bool Ambient = false;    ///< the renderer's Ia is not 0 and some lit property has ka > 0
+  bool Specular = false;   ///< some lit property has ks > 0 with a specular colour
+};
+
+/**
+ * The materials of `renderer`'s visible actors (front and back properties) that are lit.
+ */
+VTKSHADINGRENDERING_EXPORT SceneMaterials Materials(vtkRenderer* renderer);
+
 /**
  * The visible, lit, surface-represented actors of `renderer` whose mapper's input is a
  * vtkPolyData with points, in the order of the renderer's actor collection (their pipelines are
@@ -75,7 +89,7 @@ VTKSHADINGRENDERING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
  * Appends each of `sources` to `meshes` as triangles in world coordinates: points through the
  * actor matrix, active point normals through its normal matrix (none: zero normals, so the face
  * normal is used), polygons fanned (0, k, k+1), strips split, and the vtkProperty's material
- * (SPECULAR_POWER() key of vtkBlinnPhongPass included). Sets each source's PolygonTriangles.
+ * (vtkShadingActorKeys::SPECULAR_POWER() included). Sets each source's PolygonTriangles.
  */
 VTKSHADINGRENDERING_EXPORT void ReferenceMeshes(
   std::vector<SceneMesh>& sources, std::vector<vtkShadingCore::ReferenceMesh>& meshes);

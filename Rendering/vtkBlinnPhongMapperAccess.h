@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkBlinnPhongMapperAccess
+ * @brief   Read access to the state a vtkOpenGLPolyDataMapper has decided before it builds a
+ *          shader (which primitive, whether it is lit, which attributes the VBO holds).
+ *
+ * Pointers to protected members named through a derived class are valid for any
+ * vtkOpenGLPolyDataMapper; nothing is written. Private to vtkBlinnPhongPass (not installed).
+ */
+#ifndef vtkBlinnPhongMapperAccess_h
+#define vtkBlinnPhongMapperAccess_h
+
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+
+class vtkBlinnPhongMapperAccess : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkOpenGLHelper* LastBO(vtkOpenGLPolyDataMapper* m)
+  {
+    return m->*(&vtkBlinnPhongMapperAccess::LastBoundBO);
+  }
+  static bool Lit(vtkOpenGLPolyDataMapper* m, vtkOpenGLHelper* bo)
+  {
+    auto& infos = m->*(&vtkBlinnPhongMapperAccess::PrimitiveInfo);
+    auto it = infos.find(bo);
+    return it != infos.end() && it->second.LastLightComplexity > 0 && it->second.LastLightCount > 0;
+  }
+  static int Components(vtkOpenGLPolyDataMapper* m, const char* attribute)
+  {
+    vtkOpenGLVertexBufferObjectGroup* vbos = m->*(&vtkBlinnPhongMapperAccess::VBOs);
+    return vbos ? vbos->GetNumberOfComponents(attribute) : 0;
+  }
+  static bool IsStrips(vtkOpenGLPolyDataMapper* m, vtkOpenGLVertexArrayObject* vao)
+  {
+    return vao && (m->*(&vtkBlinnPhongMapperAccess::Primitives))[PrimitiveTriStrips].VAO == vao;
+  }
+  static bool DrawingVerticesOrSelection(vtkOpenGLPolyDataMapper* m)
+  {
+    return m->*(&vtkBlinnPhongMapperAccess::DrawingVertices) ||
+      m->*(&vtkBlinnPhongMapperAccess::DrawingSelection) ||
+      m->*(&vtkBlinnPhongMapperAccess::PointPicking);
+  }
+};
+
+#endif

@@ -1,0 +1,466 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkBlinnPhongShaderBuilder.h"
+
+#include "vtkBlinnPhongMapperAccess.h"
+
+#include "vtkActor.h"
+#include "vtkInformation.h"
+#include "vtkLightingMapPass.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+
+// The GLSL, encoded from glsl/*.glsl at build time (vtk_encode_string).
+#include "vtkBlinnPhongFaceNormalFS.h"
+#include "vtkBlinnPhongFragmentDec.h"
+#include "vtkBlinnPhongModel.h"
+#include "vtkBlinnPhongTriangleGS.h"
+
+#include <cstring>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+using vtkShadingCore::ShadingFrequency;
+
+namespace
+{
+// Substitute, and report whether the tag was there.
+bool Replace(std::string& s, const std::string& tag, const std::string& with)
+{
+  return vtkShaderProgram::Substitute(s, tag, with, false);
+}
+
+// The displayed colour from the terms the plan keeps (others are not in the source at all).
+std::string Radiance(const vtkBlinnPhongScenePlan& plan, const std::string& ambientVisibility,
+  const std::string& diffuse, const std::string& specular)
+{
+  std::vector<std::string> terms;
+  if (plan.Ambient)
+  {
+    terms.push_back(
+      "ambientColor * bpAmbientLight" + (plan.AO ? " * " + ambientVisibility : std::string()));
+  }
+  if (plan.Lights > 0)
+  {
+    terms.push_back(diffuse);
+  }
+  if (plan.Specular)
+  {
+    terms.push_back(specular);
+  }
+  if (terms.empty())
+  {
+    return "vec3(0.0)";
+  }
+  std::string sum = "bpClamp01(" + terms[0];
+  for (size_t i = 1; i < terms.size(); ++i)
+  {
+    sum += " + " + terms[i];
+  }
+  return sum + ")";
+}
+
+// The model with the plan's defines in front.
+std::string Model(const vtkBlinnPhongScenePlan& plan)
+{
+  return plan.Defines() + vtkBlinnPhongModel;
+}
+
+// The uniforms the vertex and geometry stages declare before the model.
+std::string StageUniforms(const vtkBlinnPhongShaderBuilder::Config& cfg, bool diffuseIntensity)
+{
+  std::string dec = "uniform int cameraParallel;\n"
+                    "uniform float specularPowerUniform;\n";
+  if (cfg.BackfacePower)
+  {
+    dec += "uniform float specularPowerUniformBF;\n";
+  }
+  if (diffuseIntensity)
+  {
+    dec += "uniform float diffuseIntensity;\n";
+  }
+  return dec;
+}
+
+using Varyings = std::vector<std::pair<std::string, std::string>>;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBlinnPhongShaderBuilder::Config::Key() const
+{
+  std::ostringstream k;
+  k << static_cast<int>(this->Frequency) << this->Triangles << this->PointNormals
+    << this->PointScalars << this->BackfacePower << this->EdgesGS << this->Variant;
+  return k.str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* mapper,
+  vtkProp* prop, vtkRenderer* renderer, Config& cfg) const
+{
+  // Only the stock polygonal mappers, whose templates and variables are known.
+  vtkOpenGLPolyDataMapper* pdm = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (!pdm || !actor ||
+    (strcmp(pdm->GetClassName(), "vtkOpenGLPolyDataMapper") != 0 &&
+      strcmp(pdm->GetClassName(), "vtkCompositePolyDataMapper2") != 0))
+  {
+    return false;
+  }
+  vtkOpenGLHelper* bo = vtkBlinnPhongMapperAccess::LastBO(pdm);
+  vtkProperty* property = actor->GetProperty();
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (!bo || !vtkBlinnPhongMapperAccess::Lit(pdm, bo) ||
+    property->GetInterpolation() == VTK_PBR ||
+    vtkBlinnPhongMapperAccess::DrawingVerticesOrSelection(pdm) ||
+    (renderer && renderer->GetSelector()) ||
+    (keys &&
+      (keys->Has(vtkLightingMapPass::RENDER_NORMALS()) ||
+        keys->Has(vtkLightingMapPass::RENDER_LUMINANCE()))) ||
+    s.VS.find("in vec4 vertexMC;") == std::string::npos ||
+    s.FS.find("//VTK::Light::Impl") == std::string::npos)
+  {
+    return false; // unlit or not ours: left as VTK renders it
+  }
+  cfg.Triangles = (bo->PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTris ||
+                    bo->PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTriStrips) &&
+    property->GetRepresentation() == VTK_SURFACE;
+  cfg.PointNormals = vtkBlinnPhongMapperAccess::Components(pdm, "normalMC") == 3;
+  cfg.PointScalars = vtkBlinnPhongMapperAccess::Components(pdm, "scalarColor") != 0;
+  cfg.BackfacePower = actor->GetBackfaceProperty() != nullptr && !cfg.PointScalars;
+  cfg.EdgesGS = s.GS.find("edgeEqn") != std::string::npos;
+  if (!cfg.Triangles || (!s.GS.empty() && !cfg.EdgesGS))
+  {
+    cfg.Frequency = ShadingFrequency::Fragment; // points, lines, custom geometry shaders
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongShaderBuilder::PreReplace(Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
+  const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer)
+{
+  this->Handling = false;
+  this->PendingMiss = false;
+  Config cfg;
+  cfg.Frequency = plan.Frequency;
+  cfg.Variant = plan.Key();
+  if (!this->Accepts(s, mapper, prop, renderer, cfg))
+  {
+    return;
+  }
+  this->Handling = true;
+  this->Current = cfg;
+
+  const std::string key = cfg.Key() + '\x1f' + s.VS + '\x1f' + s.GS + '\x1f' + s.FS;
+  auto hit = this->PreCache.find(key);
+  if (hit != this->PreCache.end())
+  {
+    s = hit->second;
+    return;
+  }
+  this->PendingMiss = true;
+
+  // Fragment shader declarations every variant needs, before the mapper writes its own.
+  Replace(s.FS, "//VTK::Light::Dec", std::string(vtkBlinnPhongFragmentDec) + "//VTK::Light::Dec");
+  if (cfg.Frequency == ShadingFrequency::Fragment)
+  {
+    RewriteFragment(cfg, plan, s);
+  }
+  else if (cfg.Frequency == ShadingFrequency::Vertex && cfg.PointNormals)
+  {
+    RewriteVertex(cfg, plan, s);
+  }
+  else
+  {
+    RewriteTriangles(cfg, plan, s);
+  }
+
+  if (this->PreCache.size() >= MaxCacheEntries)
+  {
+    this->PreCache.clear();
+  }
+  this->PreCache[key] = s;
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongShaderBuilder::PostReplace(Sources& s)
+{
+  if (!this->Handling)
+  {
+    return;
+  }
+  this->Handling = false;
+
+  const std::string key = this->Current.Key() + '\x1f' + s.VS + '\x1f' + s.GS + '\x1f' + s.FS;
+  auto hit = this->PostCache.find(key);
+  if (hit != this->PostCache.end())
+  {
+    s = hit->second;
+    if (this->PendingMiss)
+    {
+      ++this->Builds;
+    }
+    return;
+  }
+
+  // Fragment frequency: a zero-length interpolated normal falls back to the face normal (the
+  // mapper negates the normal of back faces afterwards, hence the sign).
+  if (this->Current.Frequency == ShadingFrequency::Fragment && this->Current.PointNormals)
+  {
+    Replace(s.FS, "vec3 normalVCVSOutput = normalize(normalVCVSOutput);",
+      "vec3 normalVCVSOutput = bpSafeNormalize(normalVCVSOutput,"
+      " gl_FrontFacing ? bpFaceNormalVC : -bpFaceNormalVC);");
+  }
+  ++this->Builds;
+
+  if (this->PostCache.size() >= MaxCacheEntries)
+  {
+    this->PostCache.clear();
+  }
+  this->PostCache[key] = s;
+}
+
+//------------------------------------------------------------------------------
+// Fragment frequency: the model per fragment with the interpolated normal.
+void vtkBlinnPhongShaderBuilder::RewriteFragment(
+  const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  Replace(s.FS, "//VTK::Light::Dec", Model(plan) + "//VTK::Light::Dec");
+  if (cfg.PointNormals)
+  {
+    Replace(s.FS, "//VTK::UniformFlow::Impl",
+      std::string(vtkBlinnPhongFaceNormalFS) + "//VTK::UniformFlow::Impl");
+  }
+  Replace(s.FS, "//VTK::Light::Impl",
+    std::string("  {\n"
+                "    // vtkBlinnPhongPass: Blinn-Phong per fragment\n"
+                "    vec3 bpP = vertexVC.xyz;\n"
+                "    vec3 bpV = bpViewDirection(bpP, normalVCVSOutput);\n"
+                "    float bpPower = bpPowerOf(specularPower);\n") +
+      (plan.Rays() ? "    int bpVisPoint = bpPixelPoint(gl_FragCoord);\n"
+                   : "    int bpVisPoint = 0;\n") +
+      "    vec3 bpD;\n"
+      "    vec3 bpS;\n"
+      "    bpLightSums(bpP, normalVCVSOutput, bpV, bpPower, bpVisPoint, bpD, bpS);\n"
+      "    gl_FragData[0] = vec4(" +
+      Radiance(
+        plan, "bpAmbientVisibility(bpVisPoint)", "diffuseColor * bpD", "specularColor * bpS") +
+      ", opacity);\n"
+      "  }\n");
+}
+
+//------------------------------------------------------------------------------
+// Vertex frequency with point normals: the model in the vertex shader, front and back; the
+// diffuse and specular sums (and with AO the ambient visibility) of both sides are varyings.
+void vtkBlinnPhongShaderBuilder::RewriteVertex(
+  const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  std::string dec = StageUniforms(cfg, cfg.PointScalars) + Model(plan);
+  Varyings vary = { { "vec3", "bpDiffuseFront" }, { "vec3", "bpSpecularFront" },
+    { "vec3", "bpDiffuseBack" }, { "vec3", "bpSpecularBack" } };
+  if (plan.AO)
+  {
+    vary.push_back({ "float", "bpAmbientVisFront" });
+    vary.push_back({ "float", "bpAmbientVisBack" });
+  }
+  for (const auto& v : vary)
+  {
+    dec += "out " + v.first + " " + v.second + "VSOutput;\n";
+  }
+  std::string impl =
+    "  {\n"
+    "    // vtkBlinnPhongPass: Blinn-Phong per vertex\n"
+    "    vec3 bpP = vertexVCVSOutput.xyz;\n"
+    "    vec3 bpN = normalVCVSOutput;\n"
+    "    float bpL2 = dot(bpN, bpN);\n"
+    "    vec3 bpV = bpViewDirection(bpP, vec3(0.0, 0.0, 1.0));\n"
+    "    bpN = (bpL2 > 1.0e-20 && bpL2 < 1.0e30) ? bpN * inversesqrt(bpL2) : bpV;\n"
+    "    float bpPowerF = bpPowerOf(specularPowerUniform);\n";
+  impl += cfg.BackfacePower ? "    float bpPowerB = bpPowerOf(specularPowerUniformBF);\n"
+                            : "    float bpPowerB = bpPowerF;\n";
+  // Visibility points: two per vertex, front (n) then back (-n).
+  impl += plan.Rays() ? "    int bpVisFront = 2 * gl_VertexID;\n" : "    int bpVisFront = 0;\n";
+  const std::string kd = cfg.PointScalars ? " * (diffuseIntensity * scalarColor.rgb)" : "";
+  impl += "    vec3 bpDF;\n"
+          "    vec3 bpDB;\n"
+          "    bpLightSumsTwoSided(bpP, bpN, bpV, bpPowerF, bpPowerB, bpVisFront, bpVisFront + 1,"
+          " bpDF, bpSpecularFrontVSOutput, bpDB, bpSpecularBackVSOutput);\n"
+          "    bpDiffuseFrontVSOutput = bpDF" +
+    kd + ";\n    bpDiffuseBackVSOutput = bpDB" + kd + ";\n";
+  if (plan.AO)
+  {
+    impl += "    bpAmbientVisFrontVSOutput = bpAmbientVisibility(bpVisFront);\n"
+            "    bpAmbientVisBackVSOutput = bpAmbientVisibility(bpVisFront + 1);\n";
+  }
+  impl += "  }\n";
+  Replace(s.VS, "//VTK::Light::Dec", dec + "//VTK::Light::Dec");
+  Replace(s.VS, "//VTK::Light::Impl", impl + "//VTK::Light::Impl");
+
+  if (cfg.EdgesGS)
+  {
+    // The mapper's edge geometry shader passes the varyings on.
+    std::string gdec, gimpl;
+    for (const auto& v : vary)
+    {
+      gdec += "in " + v.first + " " + v.second + "VSOutput[];\n";
+      gdec += "out " + v.first + " " + v.second + "GSOutput;\n";
+      gimpl += v.second + "GSOutput = " + v.second + "VSOutput[i];\n    ";
+    }
+    Replace(s.GS, "//VTK::Edges::Dec", gdec + "//VTK::Edges::Dec");
+    Replace(s.GS, "//VTK::Light::Impl", gimpl + "//VTK::Light::Impl");
+  }
+
+  std::string fdec;
+  for (const auto& v : vary)
+  {
+    fdec += "in " + v.first + " " + v.second + "VSOutput;\n";
+  }
+  Replace(s.FS, "//VTK::Light::Dec", fdec + "//VTK::Light::Dec");
+  std::string fimpl = "  {\n"
+                      "    // vtkBlinnPhongPass: Gouraud\n"
+                      "    vec3 bpD = gl_FrontFacing ? bpDiffuseFrontVSOutput :"
+                      " bpDiffuseBackVSOutput;\n"
+                      "    vec3 bpS = gl_FrontFacing ? bpSpecularFrontVSOutput :"
+                      " bpSpecularBackVSOutput;\n";
+  if (plan.AO)
+  {
+    fimpl += "    float bpAV = gl_FrontFacing ? bpAmbientVisFrontVSOutput :"
+             " bpAmbientVisBackVSOutput;\n";
+  }
+  if (cfg.PointScalars)
+  {
+    fimpl +=
+      cfg.EdgesGS ? "    vec3 bpDiffuse = bpD * (1.0 - emix);\n" : "    vec3 bpDiffuse = bpD;\n";
+  }
+  else
+  {
+    fimpl += "    vec3 bpDiffuse = diffuseColor * bpD;\n";
+  }
+  fimpl += "    gl_FragData[0] = vec4(" +
+    Radiance(plan, "bpAV", "bpDiffuse", "specularColor * bpS") +
+    ", opacity);\n"
+    "  }\n";
+  Replace(s.FS, "//VTK::Light::Impl", fimpl);
+}
+
+//------------------------------------------------------------------------------
+// Face frequency, or Vertex frequency without point normals: the geometry shader evaluates the
+// model with the face normal, once at the centroid (Face) or at each vertex (Vertex).
+void vtkBlinnPhongShaderBuilder::RewriteTriangles(
+  const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  const bool face = cfg.Frequency == ShadingFrequency::Face;
+  if (s.GS.empty())
+  {
+    s.GS = vtkBlinnPhongTriangleGS;
+  }
+  std::string dec = StageUniforms(cfg, cfg.PointScalars && !face) + Model(plan);
+  const std::string q = face ? "flat out " : "out ";
+  dec += q + "vec3 bpDiffuseGSOutput;\n" + q + "vec3 bpSpecularGSOutput;\n";
+  if (plan.AO)
+  {
+    dec += q + "float bpAmbientVisGSOutput;\n";
+  }
+  if (face && cfg.PointScalars)
+  {
+    dec += "flat out vec4 bpFaceColorGSOutput;\n";
+  }
+  std::string start = "  // vtkBlinnPhongPass: face normal (VC), facing the eye\n"
+                      "  vec3 bpP0 = vertexVCVSOutput[0].xyz;\n"
+                      "  vec3 bpP1 = vertexVCVSOutput[1].xyz;\n"
+                      "  vec3 bpP2 = vertexVCVSOutput[2].xyz;\n"
+                      "  vec3 bpC = (bpP0 + bpP1 + bpP2) / 3.0;\n"
+                      "  vec3 bpFN = cross(bpP1 - bpP0, bpP2 - bpP0);\n"
+                      "  float bpFL2 = dot(bpFN, bpFN);\n"
+                      "  bpFN = bpFL2 > 0.0 ? bpFN * inversesqrt(bpFL2) :"
+                      " bpViewDirection(bpC, vec3(0.0, 0.0, 1.0));\n"
+                      "  bool bpBack = cameraParallel == 1 ? bpFN.z < 0.0 : dot(bpFN, bpC) > 0.0;\n"
+                      "  if (bpBack) { bpFN = -bpFN; }\n"
+                      "  float bpPower = bpPowerOf(";
+  start += cfg.BackfacePower ? "bpBack ? specularPowerUniformBF : specularPowerUniform);\n"
+                             : "specularPowerUniform);\n";
+  start += "  vec3 bpD;\n"
+           "  vec3 bpS;\n";
+  // One visibility point per triangle (this draw's triangles start at bpVisPrimitiveOffset).
+  start += plan.Rays() ? "  int bpVisPoint = gl_PrimitiveIDIn + bpVisPrimitiveOffset;\n"
+                       : "  int bpVisPoint = 0;\n";
+  std::string perVertex;
+  if (plan.AO)
+  {
+    start += "  float bpAV = bpAmbientVisibility(bpVisPoint);\n";
+    perVertex += "bpAmbientVisGSOutput = bpAV;\n    ";
+  }
+  if (face)
+  {
+    start += "  bpLightSums(bpC, bpFN, bpViewDirection(bpC, bpFN), bpPower, bpVisPoint, bpD,"
+             " bpS);\n";
+    if (cfg.PointScalars)
+    {
+      start += "  vec4 bpFaceColor = (vertexColorVSOutput[0] + vertexColorVSOutput[1] +"
+               " vertexColorVSOutput[2]) / 3.0;\n";
+      perVertex += "bpFaceColorGSOutput = bpFaceColor;\n    ";
+    }
+    perVertex += "bpDiffuseGSOutput = bpD;\n"
+                 "    bpSpecularGSOutput = bpS;\n";
+  }
+  else
+  {
+    perVertex += "{\n"
+                 "      vec3 bpPi = vertexVCVSOutput[i].xyz;\n"
+                 "      bpLightSums(bpPi, bpFN, bpViewDirection(bpPi, bpFN), bpPower,"
+                 " bpVisPoint, bpD, bpS);\n"
+                 "      bpDiffuseGSOutput = bpD";
+    perVertex +=
+      cfg.PointScalars ? " * (diffuseIntensity * vertexColorVSOutput[i].rgb);\n" : ";\n";
+    perVertex += "      bpSpecularGSOutput = bpS;\n"
+                 "    }\n";
+  }
+  Replace(s.GS, "//VTK::Edges::Dec", dec + "//VTK::Edges::Dec");
+  Replace(s.GS, "//VTK::Normal::Start", start + "//VTK::Normal::Start");
+  Replace(s.GS, "//VTK::Light::Impl", perVertex + "    //VTK::Light::Impl");
+  RewriteTrianglesFragment(cfg, plan, s);
+}
+
+//------------------------------------------------------------------------------
+// The fragment stage of RewriteTriangles: the geometry shader's colours, flat at Face.
+void vtkBlinnPhongShaderBuilder::RewriteTrianglesFragment(
+  const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  const bool face = cfg.Frequency == ShadingFrequency::Face;
+  const std::string fq = face ? "flat in " : "in ";
+  std::string fdec = fq + "vec3 bpDiffuseVSOutput;\n" + fq + "vec3 bpSpecularVSOutput;\n";
+  if (plan.AO)
+  {
+    fdec += fq + "float bpAmbientVisVSOutput;\n";
+  }
+  if (face && cfg.PointScalars)
+  {
+    fdec += "flat in vec4 bpFaceColorVSOutput;\n";
+    // one colour per triangle: the mean of its vertex colours
+    Replace(s.FS, "//VTK::Color::Impl",
+      "//VTK::Color::Impl\n"
+      "  ambientColor = ambientIntensity * bpFaceColorVSOutput.rgb;\n"
+      "  diffuseColor = diffuseIntensity * bpFaceColorVSOutput.rgb;\n"
+      "  opacity = opacityUniform * bpFaceColorVSOutput.a;\n");
+  }
+  Replace(s.FS, "//VTK::Light::Dec", fdec + "//VTK::Light::Dec");
+  std::string fimpl = "  {\n"
+                      "    // vtkBlinnPhongPass: face / vertex (face normal) shading\n";
+  if (cfg.PointScalars && !face)
+  {
+    fimpl += cfg.EdgesGS ? "    vec3 bpDiffuse = bpDiffuseVSOutput * (1.0 - emix);\n"
+                         : "    vec3 bpDiffuse = bpDiffuseVSOutput;\n";
+  }
+  else
+  {
+    fimpl += "    vec3 bpDiffuse = diffuseColor * bpDiffuseVSOutput;\n";
+  }
+  fimpl += "    gl_FragData[0] = vec4(" +
+    Radiance(plan, "bpAmbientVisVSOutput", "bpDiffuse", "specularColor * bpSpecularVSOutput") +
+    ", opacity);\n"
+    "  }\n";
+  Replace(s.FS, "//VTK::Light::Impl", fimpl);
+}

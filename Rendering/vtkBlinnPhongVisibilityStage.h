@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkBlinnPhongVisibilityStage
+ * @brief   Stage 4 of a vtkBlinnPhongPass frame (only when the scene plan casts rays): shadow and
+ *          ambient-occlusion visibility at the shading frequency, from the ray service, uploaded
+ *          for the shaders.
+ *
+ * - The ray service's scene holds the visible, lit, surface-represented poly-data actors (the
+ *   scene reader's Meshes); it is rebuilt only when an actor, its data's MTime, its matrix or
+ *   its visibility changes. Embree's errors become the pass's vtkErrorMacro.
+ * - Shading points at the frequency, laid out per prop in one float buffer: Face, one per
+ *   triangle centroid; Vertex, two per vertex (n and -n, only the sides some triangle uses);
+ *   Fragment, one per pixel of the viewport, found by batched primary rays through the pixel
+ *   centres (the inverse composite projection, so any camera works).
+ * - Traced in blocks of 256 points per thread (vtkSMPTools), uploaded as a buffer texture that
+ *   every rewritten stage texelFetches; its size is checked against GL_MAX_TEXTURE_BUFFER_SIZE.
+ *
+ * Private to the pass (not installed).
+ */
+#ifndef vtkBlinnPhongVisibilityStage_h
+#define vtkBlinnPhongVisibilityStage_h
+
+#include "vtkBlinnPhongScenePlan.h"
+#include "vtkShadingRayService.h"
+#include "vtkShadingSceneReader.h"
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+class vtkAbstractMapper;
+class vtkObject;
+class vtkOpenGLBufferObject;
+class vtkOpenGLVertexArrayObject;
+class vtkProp;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkBlinnPhongVisibilityStage
+{
+public:
+  vtkBlinnPhongVisibilityStage();
+  ~vtkBlinnPhongVisibilityStage();
+
+  /// The frame's lighting and effects as the ray service takes them.
+  struct Lighting
+  {
+    const std::vector<vtkShadingScene::SceneLight>* Lights = nullptr; ///< world coordinates
+    glm::dvec3 Ambient{ 0.0 };
+    vtkShadingCore::Falloff Falloff = vtkShadingCore::Falloff::InverseSquare;
+    double MinimumDistance = 1e-6;
+    int AmbientOcclusionSamples = 0;
+    double AmbientOcclusionDistance = 0.0;
+  };
+
+  /// What the stage did this frame (the pass's counters).
+  struct Counters
+  {
+    vtkShadingCore::RayCounts Rays;
+    int BVHBuilds = 0; ///< 0 or 1
+    double BVHBuildTime = 0.0;
+    double RayTime = 0.0;
+  };
+
+  /// Traces this frame's visibility (`owner` reports errors). Without rays it only forgets the
+  /// last frame's layouts.
+  Counters Trace(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
+    const Lighting& lighting, vtkObject* owner);
+
+  /// Sets the visibility uniforms of a rewritten program that reads them.
+  void ApplyUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* vao, vtkObject* owner);
+
+  /// After the delegate rendered: the texture unit is given back.
+  void EndFrame();
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+private:
+  // How a prop's shading points are laid out in the visibility buffer.
+  enum class Layout
+  {
+    None,     // not in the ray-traced scene: visible
+    Triangle, // one point per triangle (Face; Vertex without point normals)
+    Vertex,   // two points per vertex, front (n) and back (-n)
+    Pixel     // one point per pixel of the renderer's viewport
+  };
+  struct PropLayout
+  {
+    Layout Kind = Layout::None;
+    int Offset = 0;      // first value (floats) of the prop in the buffer
+    int StripOffset = 0; // triangle index of the first strip triangle (Triangle layout)
+  };
+
+  bool UpdateScene(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
+    const Lighting& lighting, Counters& counters, vtkObject* owner);
+  size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
+  void TracePixels(vtkRenderer* renderer, vtkShadingCore::RayCounts& counts);
+  void TraceTriangles(size_t mesh, const glm::dvec3& eye, vtkShadingCore::RayCounts& counts);
+  void TraceVertices(size_t mesh, const glm::dvec3& eye, vtkShadingCore::RayCounts& counts);
+  bool Upload(vtkRenderer* renderer, vtkObject* owner);
+  int32_t LastTriangle(size_t mesh) const;
+
+  std::unique_ptr<vtkShadingCore::RayService> Rays;
+  std::vector<vtkShadingScene::SceneMesh> Traced;
+  std::vector<PropLayout> Layouts; // of Traced, this frame
+  std::unordered_map<vtkProp*, PropLayout> ByProp;
+  std::vector<float> Values;
+  int Stride = 0;
+  int Viewport[4] = { 0, 0, 0, 0 }; // x, y, width, height of the traced pixels
+  vtkSmartPointer<vtkOpenGLBufferObject> Buffer;
+  vtkSmartPointer<vtkTextureObject> Texture;
+  bool TextureActive = false;
+  bool WarnedComposite = false;
+};
+
+#endif

@@ -1,0 +1,606 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkShadingRayService.h"
+
+#include "vtkShadingFloat.h"
+#include "vtkShadingSampling.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vtkShadingCore
+{
+
+struct RayService::Internals
+{
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+  ReferenceScene Data;
+  ErrorHandler OnError;
+  glm::dvec3 Center{ 0.0 };
+  double Diagonal = 1.0;
+  // Concatenated triangles: mesh index and triangle index within the mesh.
+  std::vector<int32_t> TriMesh;
+  std::vector<int32_t> TriLocal;
+  std::vector<int32_t> TriFirst;         // first concatenated triangle of each mesh
+  std::vector<uint64_t> VertexKeyOffset; // first concatenated vertex of each mesh
+
+  void Report(const std::string& message) const
+  {
+    if (this->OnError)
+    {
+      this->OnError(message);
+    }
+  }
+  void ReleaseScene()
+  {
+    if (this->Scene)
+    {
+      rtcReleaseScene(this->Scene);
+      this->Scene = nullptr;
+    }
+  }
+  ~Internals()
+  {
+    this->ReleaseScene();
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+    }
+  }
+  bool EnsureDevice();
+  void Recentre(const ReferenceScene& scene);
+  void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
+  double AODistance() const
+  {
+    return this->Data.AODistance > 0.0 ? this->Data.AODistance : 0.1 * this->Diagonal;
+  }
+};
+
+namespace
+{
+const char* EmbreeErrorName(RTCError code)
+{
+  switch (code)
+  {
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
+    default:
+      return "unknown error";
+  }
+}
+
+// Embree's device error callback: the message goes to the service's error handler.
+void OnEmbreeError(void* user, RTCError code, const char* message)
+{
+  const auto* in = static_cast<const RayService::ErrorHandler*>(user);
+  if (in && *in)
+  {
+    (*in)(std::string("Embree: ") + EmbreeErrorName(code) + (message ? ": " : "") +
+      (message ? message : ""));
+  }
+}
+}
+
+bool RayService::Internals::EnsureDevice()
+{
+  if (!this->Device)
+  {
+    this->Device = rtcNewDevice(nullptr);
+    if (!this->Device)
+    {
+      this->Report(std::string("Embree device creation failed (") +
+        EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")");
+      return false;
+    }
+    rtcSetDeviceErrorFunction(this->Device, &OnEmbreeError, &this->OnError);
+  }
+  return true;
+}
+
+// Re-centres on the bounding-box centre of all finite points.
+void RayService::Internals::Recentre(const ReferenceScene& scene)
+{
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+  for (const ReferenceMesh& m : scene.Meshes)
+  {
+    for (const glm::dvec3& p : m.Points)
+    {
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+  }
+  this->Center = lo.x <= hi.x ? 0.5 * (lo + hi) : glm::dvec3(0.0);
+  this->Diagonal = lo.x <= hi.x ? glm::length(hi - lo) : 1.0;
+}
+
+void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
+{
+  this->TriFirst.push_back(static_cast<int32_t>(this->TriMesh.size()));
+  RTCGeometry geom = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // 3 floats per vertex plus 16 bytes of padding that Embree may read past the last vertex.
+  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+    geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.Points.size() + 2));
+  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.Triangles.size()));
+  if (v && idx)
+  {
+    for (size_t i = 0; i < m.Points.size(); ++i)
+    {
+      const glm::dvec3 q = m.Points[i] - this->Center;
+      v[3 * i] = static_cast<float>(q.x);
+      v[3 * i + 1] = static_cast<float>(q.y);
+      v[3 * i + 2] = static_cast<float>(q.z);
+    }
+    std::fill(v + 3 * m.Points.size(), v + 3 * (m.Points.size() + 2), 0.0f);
+    for (size_t t = 0; t < m.Triangles.size(); ++t)
+    {
+      idx[3 * t] = m.Triangles[t].x;
+      idx[3 * t + 1] = m.Triangles[t].y;
+      idx[3 * t + 2] = m.Triangles[t].z;
+    }
+  }
+  for (size_t t = 0; t < m.Triangles.size(); ++t)
+  {
+    this->TriMesh.push_back(meshIndex);
+    this->TriLocal.push_back(static_cast<int32_t>(t));
+  }
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(this->Scene, geom, static_cast<unsigned>(meshIndex));
+  rtcReleaseGeometry(geom);
+}
+
+RayService::RayService()
+  : Internal(new Internals)
+{
+}
+
+RayService::~RayService() = default;
+
+void RayService::SetErrorHandler(ErrorHandler handler)
+{
+  this->Internal->OnError = std::move(handler);
+}
+
+bool RayService::SetScene(const ReferenceScene& scene)
+{
+  Internals& in = *this->Internal;
+  in.ReleaseScene();
+  in.Data = scene;
+  in.TriMesh.clear();
+  in.TriLocal.clear();
+  in.TriFirst.clear();
+  in.VertexKeyOffset.clear();
+  if (!in.EnsureDevice())
+  {
+    return false;
+  }
+  in.Recentre(scene);
+  in.Scene = rtcNewScene(in.Device);
+  if (!in.Scene)
+  {
+    return false; // the device's error function has reported why
+  }
+  rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
+  uint64_t vertexBase = 0;
+  for (size_t k = 0; k < scene.Meshes.size(); ++k)
+  {
+    in.VertexKeyOffset.push_back(vertexBase);
+    vertexBase += scene.Meshes[k].Points.size();
+    in.AddMesh(scene.Meshes[k], static_cast<int32_t>(k));
+  }
+  rtcCommitScene(in.Scene);
+  if (rtcGetDeviceError(in.Device) != RTC_ERROR_NONE)
+  {
+    in.ReleaseScene(); // reported by the error function; no half-built scene is traced
+    return false;
+  }
+  ++this->BVHBuilds;
+  return true;
+}
+
+void RayService::SetLighting(const ReferenceScene& lighting)
+{
+  ReferenceScene& d = this->Internal->Data;
+  d.Lights = lighting.Lights;
+  d.Ambient = lighting.Ambient;
+  d.Background = lighting.Background;
+  d.Terms = lighting.Terms;
+  d.MinDistance = lighting.MinDistance;
+  d.Shadows = lighting.Shadows;
+  d.AOSamples = lighting.AOSamples;
+  d.AODistance = lighting.AODistance;
+}
+
+const ReferenceScene& RayService::GetScene() const
+{
+  return this->Internal->Data;
+}
+
+bool RayService::HasScene() const
+{
+  return this->Internal->Scene != nullptr;
+}
+
+glm::dvec3 FaceNormal(const ReferenceMesh& m, const glm::u32vec3& t)
+{
+  const glm::dvec3 c = glm::cross(m.Points[t.y] - m.Points[t.x], m.Points[t.z] - m.Points[t.x]);
+  const double l2 = glm::dot(c, c);
+  return l2 > 0.0 ? c / std::sqrt(l2) : glm::dvec3(0.0, 0.0, 1.0);
+}
+
+namespace
+{
+// Hands `rays` to one of Embree's stream queries, `trace(ctx, first, count)`, 256 at a time.
+template <typename Ray, typename Trace>
+void TraceInChunks(std::vector<Ray>& rays, Trace&& trace)
+{
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  constexpr size_t chunk = 256;
+  for (size_t b = 0; b < rays.size(); b += chunk)
+  {
+    trace(&ctx, rays.data() + b, static_cast<unsigned int>(std::min(chunk, rays.size() - b)));
+  }
+}
+
+// What one occlusion ray stands for: its point, the light's slot (-1 for AO) and the light's
+// factor when the ray is occluded.
+struct OcclusionTarget
+{
+  uint32_t Point;
+  int32_t Slot;
+  float Blocked;
+};
+
+// The occlusion rays of one shading point, in order: one towards each light that casts a shadow
+// and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, target)` gets each
+// finite ray (re-centred frame); non-finite rays are counted in `skipped` and not emitted (their
+// point stays unshadowed).
+template <typename Emit>
+void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm::dvec3& center,
+  const ShadePoint& sp, uint32_t point, long long& skipped, Emit&& emit)
+{
+  const glm::dvec3 pLocal = sp.P - center;
+  auto send = [&](const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot,
+                float blocked)
+  {
+    const float tf =
+      tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+    if (!IsFiniteAsFloat(org) || !IsFiniteAsFloat(dir) || !(tf >= 0.0f))
+    {
+      ++skipped;
+      return;
+    }
+    emit(org, dir, tf, OcclusionTarget{ point, slot, blocked });
+  };
+  if (scene.Shadows)
+  {
+    for (size_t li = 0; li < scene.Lights.size(); ++li)
+    {
+      const BlinnPhongLight& light = scene.Lights[li];
+      glm::dvec3 l;
+      double atten, r;
+      if (!(light.ShadowAttenuation > 0.0) ||
+        !LightGeometry(light, sp.P, scene.MinDistance, l, atten, &r) ||
+        !(glm::dot(sp.N, l) > 0.0))
+      {
+        continue; // casts no shadow, or adds nothing here: no ray needed
+      }
+      // Up to (just short of) a positional light; to infinity towards a directional one.
+      const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
+      send(OffsetRayOrigin(pLocal, sp.Error, sp.Ng, l), l, tfar, static_cast<int>(li),
+        static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)));
+    }
+  }
+  if (scene.AOSamples > 0 && scene.Terms.Ambient)
+  {
+    const CosineHemisphere hemisphere(sp.N, sp.Key, scene.AOSamples);
+    for (int s = 0; s < scene.AOSamples; ++s)
+    {
+      const glm::dvec3 w = hemisphere(s);
+      send(OffsetRayOrigin(pLocal, sp.Error, sp.Ng, w), w, aoDistance, -1, 1.0f);
+    }
+  }
+}
+
+RTCRay MakeOcclusionRay(const glm::dvec3& org, const glm::dvec3& dir, float tfar)
+{
+  RTCRay ray;
+  ray.org_x = static_cast<float>(org.x);
+  ray.org_y = static_cast<float>(org.y);
+  ray.org_z = static_cast<float>(org.z);
+  ray.dir_x = static_cast<float>(dir.x);
+  ray.dir_y = static_cast<float>(dir.y);
+  ray.dir_z = static_cast<float>(dir.z);
+  ray.tnear = 0.0f;
+  ray.tfar = tfar;
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  return ray;
+}
+}
+
+int RayService::GetVisibilityStride() const
+{
+  const ReferenceScene& sc = this->Internal->Data;
+  return (sc.Shadows ? static_cast<int>(sc.Lights.size()) : 0) +
+    (sc.AOSamples > 0 && sc.Terms.Ambient ? 1 : 0);
+}
+
+void RayService::ComputeVisibility(
+  const ShadePoint* points, float* const* out, size_t n, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceScene& sc = in.Data;
+  const int stride = this->GetVisibilityStride();
+  if (stride == 0 || n == 0)
+  {
+    return;
+  }
+  for (size_t i = 0; i < n; ++i)
+  {
+    std::fill(out[i], out[i] + stride, 1.0f);
+  }
+  if (!in.Scene)
+  {
+    return;
+  }
+  const bool ao = sc.AOSamples > 0 && sc.Terms.Ambient;
+  // Per-thread buffers, kept between calls (no allocation per block).
+  thread_local std::vector<RTCRay> rays;
+  thread_local std::vector<OcclusionTarget> targets;
+  thread_local std::vector<uint32_t> open;
+  rays.clear();
+  targets.clear();
+  open.assign(ao ? n : 0, 0);
+  const double aoDistance = in.AODistance();
+  for (size_t i = 0; i < n; ++i)
+  {
+    EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i),
+      counts.Skipped,
+      [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
+      {
+        rays.push_back(MakeOcclusionRay(org, dir, tfar));
+        targets.push_back(t);
+      });
+  }
+  // Every ray of the batch, then one rtcOccluded1M per chunk: Embree traces them in packets.
+  TraceInChunks(rays,
+    [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
+    { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
+  for (size_t r = 0; r < rays.size(); ++r)
+  {
+    const OcclusionTarget& t = targets[r];
+    const bool occluded = !(rays[r].tfar >= 0.0f); // Embree sets tfar to -inf on a hit
+    if (t.Slot >= 0)
+    {
+      ++counts.Shadow;
+      if (occluded)
+      {
+        out[t.Point][t.Slot] = t.Blocked;
+      }
+    }
+    else
+    {
+      ++counts.AO;
+      open[t.Point] += occluded ? 0 : 1;
+    }
+  }
+  if (ao)
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      out[i][stride - 1] = static_cast<float>(static_cast<double>(open[i]) / sc.AOSamples);
+    }
+  }
+}
+
+void RayService::OcclusionRays(
+  const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  EmitOcclusionRays(in.Data, in.AODistance(), in.Center, sp, 0, counts.Skipped,
+    [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
+    {
+      OcclusionRay r;
+      for (int k = 0; k < 3; ++k)
+      {
+        r.Origin[k] = static_cast<float>(org[k]);
+        r.Direction[k] = static_cast<float>(dir[k]);
+      }
+      r.TFar = tfar;
+      r.Slot = t.Slot;
+      rays.push_back(r);
+    });
+}
+
+glm::dvec3 RayService::GetCenter() const
+{
+  return this->Internal->Center;
+}
+
+int32_t RayService::GetNumberOfTriangles() const
+{
+  return static_cast<int32_t>(this->Internal->TriMesh.size());
+}
+
+int32_t RayService::GetFirstTriangle(int32_t mesh) const
+{
+  return this->Internal->TriFirst[mesh];
+}
+
+std::array<uint32_t, 3> RayService::TriangleVertices(int32_t global) const
+{
+  const Internals& in = *this->Internal;
+  const glm::u32vec3 t = in.Data.Meshes[in.TriMesh[global]].Triangles[in.TriLocal[global]];
+  return { t.x, t.y, t.z };
+}
+
+uint64_t RayService::VertexKey(int32_t mesh, uint32_t vertex, bool back) const
+{
+  return (2 * (this->Internal->VertexKeyOffset[mesh] + vertex) + (back ? 1 : 0)) |
+    (uint64_t(1) << 62);
+}
+
+namespace
+{
+// The float (re-centred) vertices of a triangle, as Embree stores them.
+void LocalCorners(
+  const ReferenceMesh& m, const glm::u32vec3& tri, const glm::dvec3& center, glm::dvec3 q[3])
+{
+  const unsigned ids[3] = { tri.x, tri.y, tri.z };
+  for (int k = 0; k < 3; ++k)
+  {
+    const glm::dvec3 d = m.Points[ids[k]] - center;
+    q[k] = glm::dvec3(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
+  }
+}
+}
+
+ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) const
+{
+  const Internals& in = *this->Internal;
+  const int32_t meshIndex = in.TriMesh[global];
+  const ReferenceMesh& m = in.Data.Meshes[meshIndex];
+  const glm::u32vec3 tri = m.Triangles[in.TriLocal[global]];
+  glm::dvec3 q[3];
+  LocalCorners(m, tri, in.Center, q);
+  const glm::dvec3 fn = FaceNormal(m, tri);
+  const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+  ShadePoint sp;
+  sp.Mesh = meshIndex;
+  sp.P = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
+  sp.Ng = fn;
+  sp.N = TowardEye(fn, fn, sp.P, eye);
+  sp.Error = InterpolationErrorBound(q, third);
+  sp.Key = static_cast<uint64_t>(global);
+  return sp;
+}
+
+ShadePoint RayService::VertexShadePoint(
+  int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceMesh& m = in.Data.Meshes[mesh];
+  const glm::dvec3 d = m.Points[vertex] - in.Center;
+  const glm::dvec3 q(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
+  const double one[3] = { 1.0, 0.0, 0.0 };
+  const glm::dvec3 qv[3] = { q, q, q };
+  ShadePoint sp;
+  sp.Mesh = mesh;
+  sp.P = m.Points[vertex];
+  const glm::dvec3 nv = SafeNormalize(m.Normals[vertex], fallback);
+  sp.N = back ? -nv : nv;
+  sp.Ng = sp.N; // a vertex has no face: offset along its normal
+  sp.Error = InterpolationErrorBound(qv, one);
+  sp.Key = this->VertexKey(mesh, vertex, back);
+  return sp;
+}
+
+ShadePoint RayService::FragmentShadePoint(
+  const PrimaryHit& hit, const glm::dvec3& eye, uint64_t key) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceMesh& m = in.Data.Meshes[hit.Mesh];
+  const glm::u32vec3 tri = m.Triangles[hit.Triangle];
+  const double* b = hit.B;
+  glm::dvec3 q[3];
+  LocalCorners(m, tri, in.Center, q);
+  const glm::dvec3 fn = FaceNormal(m, tri);
+  ShadePoint sp;
+  sp.Mesh = hit.Mesh;
+  sp.P = b[0] * m.Points[tri.x] + b[1] * m.Points[tri.y] + b[2] * m.Points[tri.z];
+  const glm::dvec3 ni = b[0] * m.Normals[tri.x] + b[1] * m.Normals[tri.y] + b[2] * m.Normals[tri.z];
+  sp.N = TowardEye(SafeNormalize(ni, fn), fn, sp.P, eye);
+  sp.Ng = fn;
+  sp.Error = InterpolationErrorBound(q, b);
+  sp.Key = key;
+  return sp;
+}
+
+namespace
+{
+// A primary ray (re-centred origin, unit direction) for Embree; false when it is not finite or
+// has no direction (Debian's Embree aborts on such rays).
+bool MakePrimaryRay(const glm::dvec3& org, const glm::dvec3& dir, RTCRayHit& rh)
+{
+  rh.ray.org_x = static_cast<float>(org.x);
+  rh.ray.org_y = static_cast<float>(org.y);
+  rh.ray.org_z = static_cast<float>(org.z);
+  rh.ray.dir_x = static_cast<float>(dir.x);
+  rh.ray.dir_y = static_cast<float>(dir.y);
+  rh.ray.dir_z = static_cast<float>(dir.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return IsFiniteAsFloat(org) && IsFiniteAsFloat(dir) &&
+    (rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f);
+}
+}
+
+void RayService::TracePrimary(const glm::dvec3* origins, const glm::dvec3* directions, size_t n,
+  PrimaryHit* hits, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  std::fill(hits, hits + n, PrimaryHit());
+  if (!in.Scene || n == 0)
+  {
+    return;
+  }
+  thread_local std::vector<RTCRayHit> rays;
+  thread_local std::vector<uint32_t> index;
+  rays.clear();
+  index.clear();
+  for (size_t i = 0; i < n; ++i)
+  {
+    RTCRayHit rh;
+    if (!MakePrimaryRay(origins[i] - in.Center, directions[i], rh))
+    {
+      ++counts.Skipped;
+      continue;
+    }
+    rays.push_back(rh);
+    index.push_back(static_cast<uint32_t>(i));
+  }
+  counts.Primary += static_cast<long long>(rays.size());
+  TraceInChunks(rays,
+    [&](RTCIntersectContext* ctx, RTCRayHit* first, unsigned int count)
+    { rtcIntersect1M(in.Scene, ctx, first, count, sizeof(RTCRayHit)); });
+  for (size_t r = 0; r < rays.size(); ++r)
+  {
+    const RTCRayHit& rh = rays[r];
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    {
+      continue;
+    }
+    PrimaryHit& h = hits[index[r]];
+    h.Mesh = static_cast<int32_t>(rh.hit.geomID);
+    h.Triangle = rh.hit.primID;
+    h.B[0] = 1.0 - double(rh.hit.u) - double(rh.hit.v);
+    h.B[1] = rh.hit.u;
+    h.B[2] = rh.hit.v;
+  }
+}
+
+} // namespace vtkShadingCore

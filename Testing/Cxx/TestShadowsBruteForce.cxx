@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// An independent check of the ray service's shadows and ambient occlusion. The expected values
+// come from code that shares nothing with vtkShadingRayService (no Embree, none of its float or
+// sampling helpers): shadows from a brute-force segment test against every triangle in double
+// precision (Moller-Trumbore), ambient occlusion from the analytic unoccluded fraction under a
+// sphere.
+#include "vtkShadingRayService.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+using namespace vtkShadingCore;
+using glm::dvec3;
+
+namespace
+{
+const double kPi = 3.14159265358979323846; // on purpose not vtkShadingCore::Pi
+
+// A square grid of 2 n^2 triangles in the plane z = 0, side `size`, centred on the origin.
+ReferenceMesh Ground(int n, double size)
+{
+  ReferenceMesh m;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.Points.push_back(dvec3(size * (double(i) / n - 0.5), size * (double(j) / n - 0.5), 0.0));
+      m.Normals.push_back(dvec3(0, 0, 1));
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.Triangles.push_back({ a, b, d });
+      m.Triangles.push_back({ a, d, c });
+    }
+  }
+  return m;
+}
+
+// A UV sphere (outward triangles), radius r, centre c.
+ReferenceMesh Sphere(const dvec3& c, double r, int slices, int stacks)
+{
+  ReferenceMesh m;
+  for (int j = 0; j <= stacks; ++j)
+  {
+    const double t = kPi * j / stacks;
+    for (int i = 0; i < slices; ++i)
+    {
+      const double p = 2.0 * kPi * i / slices;
+      const dvec3 n(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+      m.Points.push_back(c + r * n);
+      m.Normals.push_back(n);
+    }
+  }
+  for (int j = 0; j < stacks; ++j)
+  {
+    for (int i = 0; i < slices; ++i)
+    {
+      const unsigned a = j * slices + i, b = j * slices + (i + 1) % slices, c2 = a + slices,
+                     d = b + slices;
+      if (j > 0)
+      {
+        m.Triangles.push_back({ a, c2, b });
+      }
+      if (j + 1 < stacks)
+      {
+        m.Triangles.push_back({ b, c2, d });
+      }
+    }
+  }
+  return m;
+}
+
+// The segment o + t d, t in (tmin, tmax), against triangle (a, b, c): 1 hit, 0 miss, -1 too close
+// to an edge or an end of the segment to call (|barycentric| or |t| within `margin`).
+int SegmentHits(const dvec3& o, const dvec3& d, double tmin, double tmax, const dvec3& a,
+  const dvec3& b, const dvec3& c, double margin)
+{
+  const dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
+  const double det = glm::dot(e1, pv);
+  if (std::fabs(det) < 1e-300)
+  {
+    return 0;
+  }
+  const dvec3 tv = o - a;
+  const double u = glm::dot(tv, pv) / det;
+  const dvec3 qv = glm::cross(tv, e1);
+  const double v = glm::dot(d, qv) / det;
+  const double t = glm::dot(e2, qv) / det;
+  const double w = 1.0 - u - v;
+  const double lo = std::min(u, std::min(v, w));
+  const double tin = std::min(t - tmin, tmax - t);
+  if (lo > margin && tin > margin * (tmax - tmin))
+  {
+    return 1;
+  }
+  if (lo < -margin || tin < -margin * (tmax - tmin))
+  {
+    return 0;
+  }
+  return -1;
+}
+
+// 1 when the segment from p towards the light is blocked by a triangle of the scene other than
+// `self`, 0 when it is clear, -1 when a triangle is too close to call.
+int BruteForceBlocked(const ReferenceScene& scene, const dvec3& p, const BlinnPhongLight& light,
+  int32_t selfMesh, uint32_t selfTriangle)
+{
+  const dvec3 d = light.Positional ? light.Position - p : light.ToLight;
+  const double tmax = light.Positional ? 1.0 : 1e6;
+  int result = 0;
+  for (size_t k = 0; k < scene.Meshes.size(); ++k)
+  {
+    const ReferenceMesh& m = scene.Meshes[k];
+    for (size_t t = 0; t < m.Triangles.size(); ++t)
+    {
+      if (static_cast<int32_t>(k) == selfMesh && t == selfTriangle)
+      {
+        continue;
+      }
+      const glm::u32vec3 tri = m.Triangles[t];
+      const int h =
+        SegmentHits(p, d, 0.0, tmax, m.Points[tri.x], m.Points[tri.y], m.Points[tri.z], 1e-7);
+      if (h == 1)
+      {
+        return 1;
+      }
+      result = h == -1 ? -1 : result;
+    }
+  }
+  return result;
+}
+
+ReferenceScene BallOverGround()
+{
+  ReferenceScene scene;
+  scene.Meshes.push_back(Ground(48, 8.0));
+  scene.Meshes.push_back(Sphere(dvec3(0.3, -0.2, 1.2), 0.7, 48, 24));
+  BlinnPhongLight point;
+  point.Positional = true;
+  point.Position = dvec3(1.0, 0.5, 4.0);
+  BlinnPhongLight sun;
+  sun.Positional = false;
+  sun.ToLight = glm::normalize(dvec3(-0.6, 0.3, 1.0));
+  scene.Lights = { point, sun };
+  scene.Shadows = true;
+  return scene;
+}
+}
+
+TEST(ShadowsBruteForce, FaceShadowsMatchASegmentTestAgainstEveryTriangle)
+{
+  const ReferenceScene scene = BallOverGround();
+  RayService rays;
+  ASSERT_TRUE(rays.SetScene(scene));
+  ASSERT_EQ(rays.GetVisibilityStride(), 2);
+  const dvec3 eye(0.0, -6.0, 5.0);
+  int compared = 0, undecided = 0, disagree = 0, shadowed[2] = { 0, 0 };
+  for (int32_t global = 0; global < rays.GetNumberOfTriangles(); ++global)
+  {
+    const ShadePoint sp = rays.FaceShadePoint(global, eye);
+    const int32_t first = rays.GetFirstTriangle(sp.Mesh);
+    float vis[2];
+    float* out = vis;
+    RayCounts counts;
+    rays.ComputeVisibility(&sp, &out, 1, counts);
+    for (int li = 0; li < 2; ++li)
+    {
+      const BlinnPhongLight& light = scene.Lights[li];
+      const dvec3 l = light.Positional ? glm::normalize(light.Position - sp.P) : light.ToLight;
+      if (!(glm::dot(sp.N, l) > 1e-6))
+      {
+        continue; // faces away: the service casts no ray, the light adds nothing anyway
+      }
+      const int expected =
+        BruteForceBlocked(scene, sp.P, light, sp.Mesh, static_cast<uint32_t>(global - first));
+      if (expected < 0)
+      {
+        ++undecided;
+        continue;
+      }
+      ++compared;
+      shadowed[li] += expected;
+      const int got = vis[li] < 0.5f ? 1 : 0;
+      disagree += got != expected ? 1 : 0;
+    }
+  }
+  std::printf("brute-force shadows: %d decided (%d / %d shadowed), %d undecided, %d disagree\n",
+    compared, shadowed[0], shadowed[1], undecided, disagree);
+  EXPECT_EQ(disagree, 0) << "of " << compared << " decided cases";
+  EXPECT_LT(undecided, compared / 100) << "too many grazing cases for the check to mean much";
+  // Both lights do cast shadows on the ground (the check can fail).
+  EXPECT_GT(shadowed[0], 100);
+  EXPECT_GT(shadowed[1], 100);
+}
+
+TEST(ShadowsBruteForce, AmbientOcclusionUnderASphereIsOneMinusRadiusOverHeightSquared)
+{
+  // The cosine-weighted unoccluded fraction directly under a sphere of radius R centred at
+  // height h is 1 - (R / h)^2 (the sphere subtends a cone of half-angle asin(R / h)).
+  for (const double h : { 1.5, 2.5, 4.0 })
+  {
+    const double R = 1.0;
+    ReferenceScene scene;
+    scene.Meshes.push_back(Ground(8, 400.0));
+    scene.Meshes.push_back(Sphere(dvec3(0, 0, h), R, 256, 128));
+    scene.Terms.Ambient = true;
+    scene.AOSamples = 256;
+    scene.AODistance = 1000.0;
+    RayService rays;
+    ASSERT_TRUE(rays.SetScene(scene));
+    ASSERT_EQ(rays.GetVisibilityStride(), 1);
+    double sum = 0.0;
+    const int points = 64;
+    for (int k = 0; k < points; ++k)
+    {
+      ShadePoint sp;
+      sp.Mesh = 0;
+      sp.P = dvec3(1e-3 * (k % 8), 1e-3 * (k / 8), 0.0);
+      sp.Error = dvec3(1e-6);
+      sp.Key = static_cast<uint64_t>(k);
+      float ao = -1.0f;
+      float* out = &ao;
+      RayCounts counts;
+      rays.ComputeVisibility(&sp, &out, 1, counts);
+      EXPECT_EQ(counts.AO, 256);
+      sum += ao;
+    }
+    // 16384 stratified samples; the inscribed polygon sphere is slightly smaller than R.
+    std::printf("AO under a sphere, h = %.1f: %.4f (analytic %.4f)\n", h, sum / points,
+      1.0 - (R / h) * (R / h));
+    EXPECT_NEAR(sum / points, 1.0 - (R / h) * (R / h), 0.01) << "h = " << h;
+  }
+}
