@@ -49,8 +49,8 @@ void vtkBlinnPhongLightUniforms::Update(vtkRenderer* ren, vtkObject* owner)
   {
     if (!this->WarnedTooManyLights)
     {
-      vtkWarningWithObjectMacro(owner,
-        "More than " << MaximumNumberOfLights << " lights are on; the others are ignored.");
+      vtkWarningWithObjectMacro(
+        owner, "More than " << MaximumNumberOfLights << " lights are on; the others are ignored.");
       this->WarnedTooManyLights = true;
     }
     this->World.resize(MaximumNumberOfLights);
@@ -67,8 +67,8 @@ void vtkBlinnPhongLightUniforms::Update(vtkRenderer* ren, vtkObject* owner)
 }
 
 //------------------------------------------------------------------------------
-void vtkBlinnPhongLightUniforms::SetLight(int i, const vtkShadingScene::SceneLight& sl,
-  const double pos[3], const double focal[3])
+void vtkBlinnPhongLightUniforms::SetLight(
+  int i, const vtkShadingScene::SceneLight& sl, const double pos[3], const double focal[3])
 {
   const vtkShadingCore::BlinnPhongLight& light = sl.Light;
   double toLight[3] = { pos[0] - focal[0], pos[1] - focal[1], pos[2] - focal[2] };
@@ -126,7 +126,8 @@ void vtkBlinnPhongLightUniforms::Apply(vtkShaderProgram* program, vtkProp* prop,
     }
     else
     {
-      vtkErrorWithObjectMacro(owner, "Ignoring the invalid SPECULAR_POWER " << p << " of an actor.");
+      vtkErrorWithObjectMacro(
+        owner, "Ignoring the invalid SPECULAR_POWER " << p << " of an actor.");
     }
   }
   program->SetUniformf("bpSpecularPowerOverride", power);

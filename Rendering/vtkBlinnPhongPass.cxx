@@ -261,8 +261,8 @@ void vtkBlinnPhongPass::PlanFrame(vtkRenderer* ren)
   settings.MaximumNumberOfLights = MaximumNumberOfLights;
   settings.UseShadows = ren->GetUseShadows();
   settings.AmbientOcclusionSamples = this->AmbientOcclusionSamples;
-  in.Plan = vtkBlinnPhongScenePlan::Make(in.Lights.GetSceneLights(),
-    in.Lights.GetNumberOfLights(), vtkShadingScene::Materials(ren), settings);
+  in.Plan = vtkBlinnPhongScenePlan::Make(in.Lights.GetSceneLights(), in.Lights.GetNumberOfLights(),
+    vtkShadingScene::Materials(ren), settings);
   const std::string key = in.Plan.Key();
   if (key != in.VariantKey)
   {
@@ -306,7 +306,8 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   vtkBlinnPhongShaderBuilder::Sources s{ std::move(vs), std::move(gs), std::move(fs) };
-  this->Internal->Shaders.PreReplace(s, mapper, prop, this->Internal->Plan, this->Internal->Renderer);
+  this->Internal->Shaders.PreReplace(
+    s, mapper, prop, this->Internal->Plan, this->Internal->Renderer);
   vs = std::move(s.VS);
   gs = std::move(s.GS);
   fs = std::move(s.FS);

@@ -21,8 +21,7 @@ vtkBlinnPhongScenePlan vtkBlinnPhongScenePlan::Make(
     specularLight = specularLight || l.SpecularI != glm::dvec3(0.0);
     shadowLight = shadowLight || l.ShadowAttenuation > 0.0;
   }
-  plan.VTKFalloff =
-    plan.Positional && settings.Falloff == vtkShadingCore::Falloff::VTKAttenuation;
+  plan.VTKFalloff = plan.Positional && settings.Falloff == vtkShadingCore::Falloff::VTKAttenuation;
   plan.Ambient = materials.Ambient;
   plan.Specular = specularLight && materials.Specular;
   plan.Shadows = settings.UseShadows && shadowLight && materials.AnySurface;

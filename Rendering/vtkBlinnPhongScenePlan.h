@@ -26,7 +26,7 @@ public:
     vtkShadingCore::ShadingFrequency Frequency = vtkShadingCore::ShadingFrequency::Fragment;
     vtkShadingCore::Falloff Falloff = vtkShadingCore::Falloff::InverseSquare;
     int MaximumNumberOfLights = 16;
-    bool UseShadows = false;        ///< vtkRenderer::GetUseShadows()
+    bool UseShadows = false; ///< vtkRenderer::GetUseShadows()
     int AmbientOcclusionSamples = 0;
   };
 

@@ -97,8 +97,8 @@ std::string vtkBlinnPhongShaderBuilder::Config::Key() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* mapper,
-  vtkProp* prop, vtkRenderer* renderer, Config& cfg) const
+bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
+  vtkRenderer* renderer, Config& cfg) const
 {
   // Only the stock polygonal mappers, whose templates and variables are known.
   vtkOpenGLPolyDataMapper* pdm = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
@@ -112,8 +112,7 @@ bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* ma
   vtkOpenGLHelper* bo = vtkBlinnPhongMapperAccess::LastBO(pdm);
   vtkProperty* property = actor->GetProperty();
   vtkInformation* keys = actor->GetPropertyKeys();
-  if (!bo || !vtkBlinnPhongMapperAccess::Lit(pdm, bo) ||
-    property->GetInterpolation() == VTK_PBR ||
+  if (!bo || !vtkBlinnPhongMapperAccess::Lit(pdm, bo) || property->GetInterpolation() == VTK_PBR ||
     vtkBlinnPhongMapperAccess::DrawingVerticesOrSelection(pdm) ||
     (renderer && renderer->GetSelector()) ||
     (keys &&
@@ -413,8 +412,7 @@ void vtkBlinnPhongShaderBuilder::RewriteTriangles(
                  "      bpLightSums(bpPi, bpFN, bpViewDirection(bpPi, bpFN), bpPower,"
                  " bpVisPoint, bpD, bpS);\n"
                  "      bpDiffuseGSOutput = bpD";
-    perVertex +=
-      cfg.PointScalars ? " * (diffuseIntensity * vertexColorVSOutput[i].rgb);\n" : ";\n";
+    perVertex += cfg.PointScalars ? " * (diffuseIntensity * vertexColorVSOutput[i].rgb);\n" : ";\n";
     perVertex += "      bpSpecularGSOutput = bpS;\n"
                  "    }\n";
   }

@@ -89,8 +89,8 @@ vtkBlinnPhongVisibilityStage::vtkBlinnPhongVisibilityStage() = default;
 vtkBlinnPhongVisibilityStage::~vtkBlinnPhongVisibilityStage() = default;
 
 //------------------------------------------------------------------------------
-vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRenderer* ren,
-  const vtkBlinnPhongScenePlan& plan, const Lighting& lighting, vtkObject* owner)
+vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
+  vtkRenderer* ren, const vtkBlinnPhongScenePlan& plan, const Lighting& lighting, vtkObject* owner)
 {
   Counters counters;
   this->ByProp.clear();
@@ -148,9 +148,8 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
 //------------------------------------------------------------------------------
 // The ray service's scene: rebuilt only when the traced geometry changed, else only its
 // lighting and effects are replaced.
-bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren,
-  const vtkBlinnPhongScenePlan& plan, const Lighting& lighting, Counters& counters,
-  vtkObject* owner)
+bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnPhongScenePlan& plan,
+  const Lighting& lighting, Counters& counters, vtkObject* owner)
 {
   std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren);
   const bool sameGeometry = this->Rays && sources.size() == this->Traced.size() &&
@@ -180,8 +179,8 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren,
   if (!this->Rays)
   {
     this->Rays.reset(new vtkShadingCore::RayService);
-    this->Rays->SetErrorHandler([owner](const std::string& message)
-      { vtkErrorWithObjectMacro(owner, << message); });
+    this->Rays->SetErrorHandler(
+      [owner](const std::string& message) { vtkErrorWithObjectMacro(owner, << message); });
   }
   if (!this->Rays->SetScene(scene))
   {
@@ -229,13 +228,13 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
     vtkPolyData* pd = this->Traced[k].Data;
     const bool normals = pd->GetPointData()->GetNormals() != nullptr;
     PropLayout& l = this->Layouts[k];
-    l.Kind = plan.Frequency == ShadingFrequency::Vertex && normals ? Layout::Vertex
-                                                                   : Layout::Triangle;
+    l.Kind =
+      plan.Frequency == ShadingFrequency::Vertex && normals ? Layout::Vertex : Layout::Triangle;
     l.Offset = static_cast<int>(values);
     l.StripOffset = static_cast<int>(this->Traced[k].PolygonTriangles);
     const int32_t tris = this->LastTriangle(k) - this->Rays->GetFirstTriangle(int32_t(k));
-    values += stride *
-      (l.Kind == Layout::Vertex ? 2 * size_t(pd->GetNumberOfPoints()) : size_t(tris));
+    values +=
+      stride * (l.Kind == Layout::Vertex ? 2 * size_t(pd->GetNumberOfPoints()) : size_t(tris));
   }
   return values;
 }
@@ -408,9 +407,9 @@ bool vtkBlinnPhongVisibilityStage::Upload(vtkRenderer* ren, vtkObject* owner)
     !this->Texture->CreateTextureBuffer(
       static_cast<unsigned int>(this->Values.size()), 1, VTK_FLOAT, this->Buffer))
   {
-    vtkErrorWithObjectMacro(owner, << "Could not upload the visibility buffer ("
-                                   << this->Values.size()
-                                   << " values); shadows and ambient occlusion are off this frame.");
+    vtkErrorWithObjectMacro(
+      owner, << "Could not upload the visibility buffer (" << this->Values.size()
+             << " values); shadows and ambient occlusion are off this frame.");
     return false;
   }
   this->Texture->Activate();

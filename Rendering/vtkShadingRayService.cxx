@@ -275,8 +275,8 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   const ShadePoint& sp, uint32_t point, long long& skipped, Emit&& emit)
 {
   const glm::dvec3 pLocal = sp.P - center;
-  auto send = [&](const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot,
-                float blocked)
+  auto send = [&](
+                const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot, float blocked)
   {
     const float tf =
       tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
@@ -295,8 +295,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       glm::dvec3 l;
       double atten, r;
       if (!(light.ShadowAttenuation > 0.0) ||
-        !LightGeometry(light, sp.P, scene.MinDistance, l, atten, &r) ||
-        !(glm::dot(sp.N, l) > 0.0))
+        !LightGeometry(light, sp.P, scene.MinDistance, l, atten, &r) || !(glm::dot(sp.N, l) > 0.0))
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
       }

@@ -73,7 +73,8 @@ struct ImageLoop
     this->TanHalf = std::tan(0.5 * Radians(camera.ViewAngle));
     this->Aspect = static_cast<double>(img.Width) / img.Height;
     const ReferenceScene& sc = this->Rays.GetScene();
-    this->FaceCache.assign(static_cast<size_t>(this->Rays.GetNumberOfTriangles()), glm::dvec3(-1.0));
+    this->FaceCache.assign(
+      static_cast<size_t>(this->Rays.GetNumberOfTriangles()), glm::dvec3(-1.0));
     this->VertexCache.resize(sc.Meshes.size());
     for (size_t k = 0; k < sc.Meshes.size(); ++k)
     {
@@ -93,8 +94,8 @@ struct ImageLoop
     glm::dvec3& cached = this->FaceCache[global];
     if (cached.x < 0.0)
     {
-      cached = Clamp01(this->Renderer.Shade(this->Rays.FaceShadePoint(global, this->Eye),
-        this->Eye, img));
+      cached =
+        Clamp01(this->Renderer.Shade(this->Rays.FaceShadePoint(global, this->Eye), this->Eye, img));
     }
     return cached;
   }
@@ -129,9 +130,8 @@ struct ImageLoop
     switch (this->Frequency)
     {
       case ShadingFrequency::Face:
-        return this->FaceColor(this->Rays.GetFirstTriangle(hit.Mesh) +
-            static_cast<int32_t>(hit.Triangle),
-          img);
+        return this->FaceColor(
+          this->Rays.GetFirstTriangle(hit.Mesh) + static_cast<int32_t>(hit.Triangle), img);
       case ShadingFrequency::Vertex:
         return this->VertexColor(hit, img);
       default:
@@ -189,7 +189,8 @@ ReferenceImage ReferenceRenderer::Render(
         continue;
       }
       const size_t pix = static_cast<size_t>(j) * img.Width + i;
-      img.Triangle[pix] = this->Rays.GetFirstTriangle(hit.Mesh) + static_cast<int32_t>(hit.Triangle);
+      img.Triangle[pix] =
+        this->Rays.GetFirstTriangle(hit.Mesh) + static_cast<int32_t>(hit.Triangle);
       img.Mesh[pix] = hit.Mesh;
       const glm::dvec3 c = loop.Color(hit, pix, img);
       for (int k = 0; k < 3; ++k)

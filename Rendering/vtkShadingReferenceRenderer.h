@@ -49,9 +49,18 @@ public:
   vtkSetClampMacro(Frequency, int, static_cast<int>(vtkShadingCore::ShadingFrequency::Face),
     static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment));
   vtkGetMacro(Frequency, int);
-  void SetFrequencyToFace() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Face)); }
-  void SetFrequencyToVertex() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex)); }
-  void SetFrequencyToFragment() { this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment)); }
+  void SetFrequencyToFace()
+  {
+    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Face));
+  }
+  void SetFrequencyToVertex()
+  {
+    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex));
+  }
+  void SetFrequencyToFragment()
+  {
+    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment));
+  }
   ///@}
 
   ///@{

@@ -216,8 +216,8 @@ SceneMaterials Materials(vtkRenderer* renderer)
       result.AnySurface = true;
       const double* sc = p->GetSpecularColor();
       result.Ambient = result.Ambient || (sceneAmbient && p->GetAmbient() > 0.0);
-      result.Specular = result.Specular ||
-        (p->GetSpecular() > 0.0 && (sc[0] > 0.0 || sc[1] > 0.0 || sc[2] > 0.0));
+      result.Specular =
+        result.Specular || (p->GetSpecular() > 0.0 && (sc[0] > 0.0 || sc[1] > 0.0 || sc[2] > 0.0));
     }
   }
   return result;

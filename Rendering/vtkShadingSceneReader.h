@@ -14,8 +14,8 @@
 #define vtkShadingSceneReader_h
 
 #include "vtkBlinnPhongCore.h"
-#include "vtkShadingRenderingModule.h" // for export macro
 #include "vtkShadingRayService.h"
+#include "vtkShadingRenderingModule.h" // for export macro
 #include "vtkType.h"
 
 #include <algorithm> // for std::equal

@@ -117,13 +117,15 @@ TEST(ShadingFloat, OffsetRayOriginLeavesTheErrorBoxOnTheSideOfTheRay)
     {
       EXPECT_EQ(o[k], static_cast<double>(static_cast<float>(o[k])));
     }
-    const double reach = std::fabs(ng.x) * err.x + std::fabs(ng.y) * err.y + std::fabs(ng.z) * err.z;
+    const double reach =
+      std::fabs(ng.x) * err.x + std::fabs(ng.y) * err.y + std::fabs(ng.z) * err.z;
     const double side = glm::dot(o - p, ng) * (glm::dot(w, ng) < 0.0 ? -1.0 : 1.0);
     EXPECT_GE(side, reach * (1.0 - 1e-9)) << trial;
   }
   // No error: the float rounding of p (nothing moves).
   const glm::dvec3 p(0.1, -2.5, 3.0);
-  const glm::dvec3 o = OffsetRayOrigin(p, glm::dvec3(0.0), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1));
+  const glm::dvec3 o =
+    OffsetRayOrigin(p, glm::dvec3(0.0), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1));
   EXPECT_EQ(o.x, static_cast<double>(0.1f));
   EXPECT_EQ(o.y, -2.5);
   EXPECT_EQ(o.z, 3.0);
