@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the VTK-free Blinn-Phong model (vtkBlinnPhongCore.h), hard cases included.
 #include "vtkBlinnPhongCore.h"
+#include "vtkShadingFloat.h"
 
 #include <gtest/gtest.h>
 
@@ -188,7 +189,7 @@ TEST(BlinnPhongCore, SpotConesFollowVTK)
   BlinnPhongLight s = PointLight({ 0, 0, 1 });
   s.Spot = true;
   s.SpotDirection = dvec3(0, 0, -1);
-  s.CosCone = std::cos(30.0 * 3.14159265358979 / 180.0);
+  s.CosCone = std::cos(Radians(30.0));
   s.SpotExponent = 2.0;
   const BlinnPhongMaterial m = Material(0.0, 1.0, 0.0, 1.0);
   const double inside = BlinnPhong(dvec3(0.0), kUp, dvec3(0, 0, 3), m, { s }, dvec3(0.0)).x;

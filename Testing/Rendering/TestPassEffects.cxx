@@ -2,6 +2,7 @@
 // vtkBlinnPhongPass simulates only what the scene calls for (its plan, counters and shader
 // variants), shadows far from the origin, contact shadows, and the seed's 1/r^2 falloff figure.
 #include "vtkBlinnPhongPassTestScene.h"
+#include "vtkShadingFloat.h"
 #include "vtkShadingTestUtilities.h"
 
 #include "vtkCubeSource.h"
@@ -249,7 +250,7 @@ TEST(Effects, NoAcneFarFromTheOrigin)
         glm::normalize(glm::dvec3(m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)));
       const glm::dvec3 along =
         glm::normalize(glm::dvec3(m->GetElement(0, 0), m->GetElement(1, 0), m->GetElement(2, 0)));
-      const double a = 3.14159265358979 / 180.0;
+      const double a = vtkShadingCore::Radians(1.0);
       const glm::dvec3 toLight = std::cos(a) * along + std::sin(a) * n;
       scene.AddLight(o + toLight, false, 20.0, glm::dvec3(1.0), glm::dvec3(1.0), o);
       scene.LookAt(o + 5.0 * n, o);

@@ -6,6 +6,7 @@
 
 #include "vtkBlinnPhongCore.h"
 #include "vtkBlinnPhongPass.h"
+#include "vtkShadingFloat.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -197,7 +198,7 @@ public:
         : vtkShadingCore::Falloff::VTKAttenuation;
       bl.Attenuation = glm::make_vec3(l->GetAttenuationValues());
       bl.Spot = bl.Positional && l->GetConeAngle() < 90.0;
-      bl.CosCone = std::cos(l->GetConeAngle() * 3.14159265358979323846 / 180.0);
+      bl.CosCone = std::cos(vtkShadingCore::Radians(l->GetConeAngle()));
       bl.SpotExponent = l->GetExponent();
       bl.SpotDirection = -bl.ToLight;
       lights.push_back(bl);
