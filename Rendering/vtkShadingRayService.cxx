@@ -189,6 +189,7 @@ bool RayService::SetScene(const ReferenceScene& scene)
     return false;
   }
   in.Recentre(scene);
+  rtcGetDeviceError(in.Device); // forget an earlier error: only this build's count below
   in.Scene = rtcNewScene(in.Device);
   if (!in.Scene)
   {
