@@ -1,3 +1,13 @@
 # Helpers shared by the example programs (vtkshade, the study) and, since Testing may use
 # Examples, by the tests and benchmarks: real headers with their sources, one static library.
 # Added by the top level before Examples/ and Testing/, whichever of them is built.
+
+find_package(X11 REQUIRED)
+
+# vtkshading_examples_common: the helpers' sources, built once. Helpers add their files with
+# target_sources(vtkshading_examples_common PRIVATE ...); users link it and include the headers
+# of this folder (e.g. "vtkShadingDisplay.h").
+add_library(vtkshading_examples_common STATIC vtkShadingDisplay.cxx vtkShadingDisplay.h)
+target_include_directories(vtkshading_examples_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# vtkShadingDisplay.cxx: the X connection (only that file includes Xlib).
+target_link_libraries(vtkshading_examples_common PRIVATE X11::X11)

@@ -6,14 +6,14 @@ vtkshading_find_vtk_components(FiltersCore FiltersSources FiltersModeling IOPLY 
   InteractionStyle)
 find_package(X11 REQUIRED)
 
-add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx
-  "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
+add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx)
 target_include_directories(vtkshading-study PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common"
   "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(vtkshading-study PRIVATE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}"
   VTKSHADING_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
-target_link_libraries(vtkshading-study PRIVATE vtkShading::Shading VTK::FiltersCore
+target_link_libraries(vtkshading-study PRIVATE vtkShading::Shading vtkshading_examples_common
+  VTK::FiltersCore
   VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY VTK::IOImage VTK::RenderingOpenGL2
   VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::ViewsContext2D VTK::ChartsCore
   VTK::InteractionStyle X11::X11)

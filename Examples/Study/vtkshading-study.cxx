@@ -17,6 +17,7 @@
  * DIR/normals_accuracy.md/csv, and prints DIR last. Progress goes to stderr.
  * Usage: vtkshading-study [--out DIR] [--full | --smoke]
  */
+#include "vtkShadingDisplay.h"
 #include "vtkShadingStudy.h"
 #include "vtkShadingStudyMetrics.h"
 #include "vtkShadingStudyTruth.h"
@@ -75,12 +76,6 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
-
-namespace vtkshade
-{
-void* OpenDisplay();
-void CloseDisplay(void* display);
-}
 
 using namespace vtkShadingStudy;
 

@@ -2,12 +2,12 @@
 # InteractionStyle (for --interactive) needs the top level's vtkshading_find_vtk_components.
 vtkshading_find_vtk_components(RenderingOpenGL2 RenderingCore InteractionStyle
   FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
-find_package(X11 REQUIRED)
 
-add_executable(vtkshade vtkshade.cxx vtkshadeDisplay.cxx)
-target_link_libraries(vtkshade PRIVATE vtkShading::Shading VTK::RenderingOpenGL2
-  VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore VTK::FiltersGeometry VTK::IOGeometry
-  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage X11::X11)
+add_executable(vtkshade vtkshade.cxx vtkshadeArguments.cxx vtkshadeErrors.cxx vtkshadeLoad.cxx
+  vtkshadeOutput.cxx vtkshadeScene.cxx)
+target_link_libraries(vtkshade PRIVATE vtkShading::Shading vtkshading_examples_common
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore
+  VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage)
 vtk_module_autoinit(TARGETS vtkshade MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS vtkshade RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

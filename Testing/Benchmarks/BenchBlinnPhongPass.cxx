@@ -19,6 +19,7 @@
  *   --quick: ~100 k triangles, 640x360, 3 frames (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
+#include "vtkShadingDisplay.h"
 #include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 
@@ -46,13 +47,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-namespace vtkshade
-{
-// Examples/vtkshade/vtkshadeDisplay.cxx (kept apart: Xlib's macros clash with VTK's).
-void* OpenDisplay();
-void CloseDisplay(void* display);
-}
 
 namespace
 {

@@ -21,9 +21,9 @@ option(VTKSHADING_BUILD_RENDERING_TESTS "Build the rendering tests" ON)
 if (VTKSHADING_BUILD_RENDERING_TESTS)
   find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 FiltersSources)
   find_package(X11 REQUIRED)
-  add_executable(vtkshading-bench-pass BenchBlinnPhongPass.cxx
-    "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
+  add_executable(vtkshading-bench-pass BenchBlinnPhongPass.cxx)
   target_link_libraries(vtkshading-bench-pass PRIVATE vtkShading::Shading vtkshading_testcommon
+    vtkshading_examples_common
     VTK::RenderingOpenGL2 VTK::FiltersSources X11::X11)
   vtk_module_autoinit(TARGETS vtkshading-bench-pass MODULES VTK::RenderingOpenGL2)
   add_test(NAME BenchBlinnPhongPassSmoke COMMAND vtkshading-bench-pass --quick)

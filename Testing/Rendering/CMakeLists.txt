@@ -6,9 +6,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType Filt
 find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
-  TestShadingFigures.cxx TestPassEffects.cxx
-  "${PROJECT_SOURCE_DIR}/Examples/vtkshade/vtkshadeDisplay.cxx")
+  TestShadingFigures.cxx TestPassEffects.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
+  vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11)
 target_include_directories(TestBlinnPhongPass PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

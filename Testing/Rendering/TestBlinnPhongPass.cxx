@@ -2,6 +2,7 @@
 // GPU tests of vtkBlinnPhongPass: pixels against the CPU model (vtkBlinnPhongCore.h).
 #include "vtkBlinnPhongPassTestScene.h"
 
+#include "vtkShadingDisplay.h"
 #include "vtkShadingTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
@@ -22,19 +23,12 @@
 #include <map>
 #include <set>
 
-namespace vtkshade
-{
-// Examples/vtkshade/vtkshadeDisplay.cxx (kept apart: Xlib's macros clash with VTK's).
-void* OpenDisplay();
-void CloseDisplay(void* display);
-}
-
 using namespace vtkBlinnPhongTest;
 
 namespace
 {
 
-// One X connection for the whole run (see Examples/vtkshade/vtkshadeDisplay.cxx).
+// One X connection for the whole run (see Examples/Common/vtkShadingDisplay.h).
 class KeepDisplayOpen : public ::testing::Environment
 {
 public:

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The X connection of vtkshade, also used by the rendering tests and benchmarks (kept apart:
-// Xlib's macros clash with VTK's headers).
+// See vtkShadingDisplay.h. The only file of the examples and tests that includes Xlib.
+#include "vtkShadingDisplay.h"
+
 #include <X11/Xlib.h>
 
 #include <chrono>
@@ -10,10 +11,6 @@
 namespace vtkshade
 {
 
-// Opens the display named by $DISPLAY, or returns nullptr when there is none. Xvfb resets itself
-// when its last client disconnects and refuses connections meanwhile, so a set $DISPLAY is
-// retried for about five seconds. The connection is held while the tool renders, so the server
-// cannot reset under the render window.
 void* OpenDisplay()
 {
   const char* name = std::getenv("DISPLAY");

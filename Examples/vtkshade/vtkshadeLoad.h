@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkshade's input: a mesh file read by the VTK reader its extension names (.ply .obj .stl .vtp
+// .vtu .vtk .gltf .glb), in a child process, and triangulated.
+#ifndef vtkshadeLoad_h
+#define vtkshadeLoad_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkPolyData;
+
+namespace vtkshade
+{
+class CapturingOutputWindow;
+
+/// Reads path as triangles (the surfaces of volumetric data sets, composite data combined;
+/// vertices and lines dropped). The reader runs in a forked child process, so that a reader that
+/// aborts or crashes on a corrupt file becomes one error line. Throws Fail() for a missing,
+/// unreadable, unsupported or empty file, and for one without polygons.
+vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, CapturingOutputWindow* log);
+
+} // namespace vtkshade
+
+#endif

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkshade's scene: the mesh's vertex normals, then one actor with a neutral material, the
+// renderer, the auto-fitted camera and the lights (--light, or a default rig scaled to the mesh).
+#ifndef vtkshadeScene_h
+#define vtkshadeScene_h
+
+#include "vtkshadeArguments.h"
+
+#include "vtkSmartPointer.h"
+
+#include <vector>
+
+class vtkPolyData;
+class vtkRenderer;
+
+namespace vtkshade
+{
+class CapturingOutputWindow;
+
+/// vtkVertexNormals on surface with the options' weighting, printing its progress in steps of 10%
+/// with --progress or for meshes of 500,000 triangles and more (never with --quiet).
+vtkSmartPointer<vtkPolyData> ComputeNormals(
+  vtkPolyData* surface, const Options& o, CapturingOutputWindow* log);
+
+/// What is rendered: the renderer (with the actor, the camera and the lights) and the lights it
+/// holds (for the summary line).
+struct Scene
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  std::vector<Light> Lights;
+};
+
+/// The scene of mesh (with normals) under the options. Fails for a mesh without extent.
+Scene BuildScene(vtkPolyData* mesh, const Options& o);
+
+} // namespace vtkshade
+
+#endif
