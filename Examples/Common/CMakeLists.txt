@@ -11,3 +11,10 @@ add_library(vtkshading_examples_common STATIC vtkShadingDisplay.cxx vtkShadingDi
 target_include_directories(vtkshading_examples_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # vtkShadingDisplay.cxx: the X connection (only that file includes Xlib).
 target_link_libraries(vtkshading_examples_common PRIVATE X11::X11)
+
+# vtkShadingTiming.h (NowMs, MedianMs, CPUModel) and vtkShadingAnalyticMeshes.h (analytic
+# surfaces with exact normals), for the study, the benchmarks and the tests (the tests' INTERFACE
+# target vtkshading_testcommon links this library).
+target_sources(vtkshading_examples_common PRIVATE vtkShadingTiming.cxx vtkShadingTiming.h
+  vtkShadingAnalyticMeshes.cxx vtkShadingAnalyticMeshes.h)
+target_link_libraries(vtkshading_examples_common PUBLIC VTK::CommonCore VTK::CommonDataModel)

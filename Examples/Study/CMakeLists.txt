@@ -7,8 +7,6 @@ vtkshading_find_vtk_components(FiltersCore FiltersSources FiltersModeling IOPLY 
 find_package(X11 REQUIRED)
 
 add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx)
-target_include_directories(vtkshading-study PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common"
-  "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(vtkshading-study PRIVATE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}"
   VTKSHADING_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")

@@ -3,7 +3,7 @@
 #ifndef vtkShadingStudy_h
 #define vtkShadingStudy_h
 
-#include "vtkShadingTiming.h" // Testing/Common: NowMs, MedianMs, CPUModel
+#include "vtkShadingTiming.h" // Examples/Common: NowMs, MedianMs, CPUModel
 
 #include <algorithm>
 #include <fstream>

@@ -2,7 +2,7 @@
 // Part 1 of vtkshading-study: the accuracy of the vertex normals (normals_accuracy.md/csv).
 #include "vtkShadingStudy.h"
 
-#include "vtkShadingTestMeshes.h"
+#include "vtkShadingAnalyticMeshes.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkNew.h"

@@ -24,7 +24,7 @@
 
 #include "vtkBlinnPhongPass.h"
 #include "vtkShadingReference.h"
-#include "vtkShadingTestMeshes.h"
+#include "vtkShadingAnalyticMeshes.h"
 #include "vtkVertexNormals.h"
 
 #include "vtkActor.h"
@@ -180,12 +180,12 @@ SceneSpec AnalyticSpec(const std::string& name)
   else if (name == "ellipsoid")
   {
     shape.Kind = ShapeKind::Ellipsoid;
-    shape.Radii = V3(1.5, 1.0, 0.6); // vtkShadingTestMeshes' Ellipsoid()
+    shape.Radii = V3(1.5, 1.0, 0.6); // vtkShadingAnalyticMeshes.h's Ellipsoid()
     eye = 6.0 * Normalize(V3(0.35, 0.5, 1.0));
   }
   else
   {
-    shape.Kind = ShapeKind::Torus; // vtkShadingTestMeshes' Torus(): R = 1, r = 0.4, axis z
+    shape.Kind = ShapeKind::Torus; // vtkShadingAnalyticMeshes.h's Torus(): R = 1, r = 0.4, axis z
     shape.MajorRadius = 1.0;
     shape.MinorRadius = 0.4;
     eye = V3(0.0, -4.0, 4.4);

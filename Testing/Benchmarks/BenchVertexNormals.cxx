@@ -14,7 +14,7 @@
  *
  * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N]
  */
-#include "vtkShadingTestMeshes.h"
+#include "vtkShadingAnalyticMeshes.h"
 #include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
 

@@ -1,45 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
-/**
- * Analytic test surfaces with exact normals, shared by the tests, the benchmark and the study.
- *
- * Each generator builds a triangulated vtkPolyData and an exact unit normal per point:
- * - UV sphere with pole fans (the topology and point order of vtkSphereSource);
- * - ellipsoid (the sphere's grid scaled per axis);
- * - torus (periodic grid).
- * "Jittered" moves every non-pole grid point by up to `jitter` grid cells in parameter space,
- * so the mesh is irregular while the points stay exactly on the surface. Keep jitter below 0.25:
- * with independent moves of up to j cells a triangle keeps its orientation only while
- * (2j)^2 < (1 - 2j)^2, so larger jitter folds some triangles over.
- */
-#ifndef vtkShadingTestMeshes_h
-#define vtkShadingTestMeshes_h
+#include "vtkShadingAnalyticMeshes.h"
 
 #include "vtkCellArray.h"
-#include "vtkFloatArray.h"
+#include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
-#include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <string>
 #include <utility>
-#include <vector>
 
 namespace vtkShadingTest
 {
 
-struct AnalyticMesh
+namespace
 {
-  vtkSmartPointer<vtkPolyData> Mesh;
-  std::vector<double> Normals; // exact unit normal per point, 3 per point
-  std::string Name;
-};
-
 /// Small deterministic hash-based random numbers in [-1, 1).
-inline double Jitter(uint64_t i, uint64_t salt)
+double Jitter(uint64_t i, uint64_t salt)
 {
   uint64_t x = i * 0x9E3779B97F4A7C15ull + salt * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
   x ^= x >> 31;
@@ -49,8 +28,7 @@ inline double Jitter(uint64_t i, uint64_t salt)
 }
 
 /// Appends the quad (a, b, c, d) as the triangles (a, b, d) and (d, b, c).
-inline void InsertQuadAsTriangles(
-  vtkCellArray* polys, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d)
+void InsertQuadAsTriangles(vtkCellArray* polys, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d)
 {
   const vtkIdType t1[3] = { a, b, d };
   const vtkIdType t2[3] = { d, b, c };
@@ -121,8 +99,9 @@ AnalyticMesh SphereTopology(int nTheta, int nPhi, double jitter, MapFn map, cons
   m.Mesh->SetPolys(polys);
   return m;
 }
+}
 
-inline AnalyticMesh Sphere(int nTheta, int nPhi, double jitter = 0.0, double radius = 1.0)
+AnalyticMesh Sphere(int nTheta, int nPhi, double jitter, double radius)
 {
   return SphereTopology(
     nTheta, nPhi, jitter,
@@ -139,8 +118,7 @@ inline AnalyticMesh Sphere(int nTheta, int nPhi, double jitter = 0.0, double rad
     jitter > 0 ? "sphere-jittered" : "sphere");
 }
 
-inline AnalyticMesh Ellipsoid(
-  int nTheta, int nPhi, double jitter = 0.0, double a = 1.5, double b = 1.0, double c = 0.6)
+AnalyticMesh Ellipsoid(int nTheta, int nPhi, double jitter, double a, double b, double c)
 {
   return SphereTopology(
     nTheta, nPhi, jitter,
@@ -161,7 +139,7 @@ inline AnalyticMesh Ellipsoid(
     jitter > 0 ? "ellipsoid-jittered" : "ellipsoid");
 }
 
-inline AnalyticMesh Torus(int nU, int nV, double jitter = 0.0, double R = 1.0, double r = 0.4)
+AnalyticMesh Torus(int nU, int nV, double jitter, double R, double r)
 {
   AnalyticMesh m;
   m.Name = jitter > 0 ? "torus-jittered" : "torus";
@@ -206,12 +184,7 @@ inline AnalyticMesh Torus(int nU, int nV, double jitter = 0.0, double R = 1.0, d
   return m;
 }
 
-/**
- * A copy of `in` (points and polys) whose points are renumbered by a fixed pseudo-random
- * permutation: new id perm[i] holds old point i. The cells keep their order.
- */
-inline vtkSmartPointer<vtkPolyData> PermutePoints(
-  vtkPolyData* in, std::vector<vtkIdType>* permOut = nullptr)
+vtkSmartPointer<vtkPolyData> PermutePoints(vtkPolyData* in, std::vector<vtkIdType>* permOut)
 {
   const vtkIdType n = in->GetNumberOfPoints();
   std::vector<vtkIdType> perm(n);
@@ -253,15 +226,7 @@ inline vtkSmartPointer<vtkPolyData> PermutePoints(
   return out;
 }
 
-/// Mean and max angle (degrees) between a computed normal array and the exact normals.
-struct AngularError
-{
-  double Mean = 0.0;
-  double Max = 0.0;
-  long long Invalid = 0; // points whose normal is not finite
-};
-
-inline AngularError CompareNormals(vtkDataArray* normals, const std::vector<double>& exact)
+AngularError CompareNormals(vtkDataArray* normals, const std::vector<double>& exact)
 {
   AngularError e;
   const vtkIdType n = normals ? normals->GetNumberOfTuples() : 0;
@@ -291,5 +256,3 @@ inline AngularError CompareNormals(vtkDataArray* normals, const std::vector<doub
 }
 
 } // namespace vtkShadingTest
-
-#endif
