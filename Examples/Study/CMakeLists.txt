@@ -4,17 +4,25 @@
 vtkshading_find_vtk_components(FiltersCore FiltersSources FiltersModeling IOPLY IOImage
   RenderingOpenGL2 RenderingFreeType RenderingContextOpenGL2 ViewsContext2D ChartsCore
   InteractionStyle)
-find_package(X11 REQUIRED)
 
-add_executable(vtkshading-study vtkshading-study.cxx vtkShadingStudyNormals.cxx)
+include("${CMAKE_CURRENT_SOURCE_DIR}/vtkShadingStudyModel.cmake")
+
+add_executable(vtkshading-study
+  vtkshading-study.cxx
+  vtkShadingStudyArguments.cxx
+  vtkShadingStudyMeasure.cxx
+  vtkShadingStudyNormals.cxx
+  vtkShadingStudyReport.cxx
+  vtkShadingStudyRuns.cxx
+  vtkShadingStudyScenes.cxx
+  vtkShadingStudyVerdict.cxx)
 target_compile_definitions(vtkshading-study PRIVATE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}"
   VTKSHADING_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
-target_link_libraries(vtkshading-study PRIVATE vtkShading::Shading vtkshading_examples_common
-  VTK::FiltersCore
-  VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY VTK::IOImage VTK::RenderingOpenGL2
-  VTK::RenderingFreeType VTK::RenderingContextOpenGL2 VTK::ViewsContext2D VTK::ChartsCore
-  VTK::InteractionStyle X11::X11)
+target_link_libraries(vtkshading-study PRIVATE vtkshading_study_model vtkshading_examples_common
+  vtkShading::Shading VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY
+  VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingContextOpenGL2
+  VTK::ViewsContext2D VTK::ChartsCore VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS vtkshading-study
   MODULES VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle)

@@ -6,6 +6,7 @@
 #include "vtkShadingTiming.h" // Examples/Common: NowMs, MedianMs, CPUModel
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,9 @@ namespace vtkShadingStudy
 {
 using vtkShadingTest::MedianMs;
 using vtkShadingTest::NowMs;
+
+/// The study's images (GPU frames, CPU reference and truth) are kImageSize x kImageSize.
+constexpr int kImageSize = 256;
 
 enum class StudyMode
 {
@@ -32,6 +36,14 @@ inline std::string BunnyPath()
     bunny = VTKSHADING_INSTALLED_DATA_DIR "/bunny.ply";
   }
   return bunny;
+}
+
+/// `v` formatted by the printf format `f` (one number).
+inline std::string Fmt(const char* f, double v)
+{
+  char b[64];
+  std::snprintf(b, sizeof(b), f, v);
+  return b;
 }
 
 /// Part 1: writes normals_accuracy.md/csv into `out`; returns the Markdown.

@@ -3,11 +3,13 @@
 # with a check of everything it writes (needs an X display: run ctest under xvfb-run -a).
 find_package(VTK 9.1 REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
 
-set(_study_src "${PROJECT_SOURCE_DIR}/Examples/Study")
+# The study's model (Examples/Study: truth and metrics, VTK-free); defined here where the examples
+# are not built. TestStudyTruth also compares with vtkBlinnPhongCore.h (the VTK-free core).
+include("${PROJECT_SOURCE_DIR}/Examples/Study/vtkShadingStudyModel.cmake")
 foreach (_test IN ITEMS TestStudyTruth TestStudyMetrics)
   add_executable(${_test} ${_test}.cxx)
-  target_include_directories(${_test} PRIVATE "${_study_src}" "${PROJECT_SOURCE_DIR}/Rendering")
-  target_link_libraries(${_test} PRIVATE GTest::gtest_main glm::glm)
+  target_link_libraries(${_test} PRIVATE vtkshading_study_model vtkShadingRenderingCore
+    GTest::gtest_main)
   add_test(NAME ${_test} COMMAND ${_test})
   set_tests_properties(${_test} PROPERTIES LABELS "study;unit")
 endforeach ()
