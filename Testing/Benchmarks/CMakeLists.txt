@@ -5,11 +5,12 @@ target_link_libraries(vtkshading-bench-normals PRIVATE vtkShading::Shading vtksh
 add_test(NAME BenchVertexNormalsSmoke COMMAND vtkshading-bench-normals --quick)
 set_tests_properties(BenchVertexNormalsSmoke PROPERTIES LABELS "bench")
 
-# Rays per second of the shadow stage (ReferenceRenderer::ComputeVisibility, as
+# Rays per second of the shadow stage (RayService::ComputeVisibility, as
 # vtkBlinnPhongPass runs it) against raw Embree rtcOccluded1M / rtcOccluded1 on the same rays.
 # It links Embree itself for the raw traces (the module links it privately).
 add_executable(vtkshading-bench-rays BenchShadowRays.cxx)
-target_link_libraries(vtkshading-bench-rays PRIVATE vtkShading::Shading vtkshading_testcommon
+target_link_libraries(vtkshading-bench-rays PRIVATE vtkShading::Shading vtkShadingRenderingCore
+  vtkshading_testcommon
   embree VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY)
 add_test(NAME BenchShadowRaysSmoke COMMAND vtkshading-bench-rays --quick)
 set_tests_properties(BenchShadowRaysSmoke PROPERTIES LABELS "bench")

@@ -7,7 +7,7 @@ find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
   TestShadingFigures.cxx TestPassEffects.cxx)
-target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkshading_testcommon
+target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11)
