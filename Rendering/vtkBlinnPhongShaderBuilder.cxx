@@ -84,6 +84,27 @@ std::string StageUniforms(const vtkBlinnPhongShaderBuilder::Config& cfg, bool di
   return dec;
 }
 
+// The end of the Gouraud and triangle fragment stages: the diffuse colour from the interpolated
+// sums `d` (with point scalars they already hold kd x colour, and edges mix them), then the
+// displayed value.
+std::string FragmentOutput(const vtkBlinnPhongShaderBuilder::Config& cfg,
+  const vtkBlinnPhongScenePlan& plan, bool scalarDiffuse, const std::string& d,
+  const std::string& ambientVisibility, const std::string& specular)
+{
+  std::string f;
+  if (scalarDiffuse)
+  {
+    f += cfg.EdgesGS ? "    vec3 bpDiffuse = " + d + " * (1.0 - emix);\n"
+                     : "    vec3 bpDiffuse = " + d + ";\n";
+  }
+  else
+  {
+    f += "    vec3 bpDiffuse = diffuseColor * " + d + ";\n";
+  }
+  return f + "    gl_FragData[0] = vec4(" +
+    Radiance(plan, ambientVisibility, "bpDiffuse", specular) + ", opacity);\n  }\n";
+}
+
 using Varyings = std::vector<std::pair<std::string, std::string>>;
 }
 
@@ -329,19 +350,7 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
     fimpl += "    float bpAV = gl_FrontFacing ? bpAmbientVisFrontVSOutput :"
              " bpAmbientVisBackVSOutput;\n";
   }
-  if (cfg.PointScalars)
-  {
-    fimpl +=
-      cfg.EdgesGS ? "    vec3 bpDiffuse = bpD * (1.0 - emix);\n" : "    vec3 bpDiffuse = bpD;\n";
-  }
-  else
-  {
-    fimpl += "    vec3 bpDiffuse = diffuseColor * bpD;\n";
-  }
-  fimpl += "    gl_FragData[0] = vec4(" +
-    Radiance(plan, "bpAV", "bpDiffuse", "specularColor * bpS") +
-    ", opacity);\n"
-    "  }\n";
+  fimpl += FragmentOutput(cfg, plan, cfg.PointScalars, "bpD", "bpAV", "specularColor * bpS");
   Replace(s.FS, "//VTK::Light::Impl", fimpl);
 }
 
@@ -447,18 +456,7 @@ void vtkBlinnPhongShaderBuilder::RewriteTrianglesFragment(
   Replace(s.FS, "//VTK::Light::Dec", fdec + "//VTK::Light::Dec");
   std::string fimpl = "  {\n"
                       "    // vtkBlinnPhongPass: face / vertex (face normal) shading\n";
-  if (cfg.PointScalars && !face)
-  {
-    fimpl += cfg.EdgesGS ? "    vec3 bpDiffuse = bpDiffuseVSOutput * (1.0 - emix);\n"
-                         : "    vec3 bpDiffuse = bpDiffuseVSOutput;\n";
-  }
-  else
-  {
-    fimpl += "    vec3 bpDiffuse = diffuseColor * bpDiffuseVSOutput;\n";
-  }
-  fimpl += "    gl_FragData[0] = vec4(" +
-    Radiance(plan, "bpAmbientVisVSOutput", "bpDiffuse", "specularColor * bpSpecularVSOutput") +
-    ", opacity);\n"
-    "  }\n";
+  fimpl += FragmentOutput(cfg, plan, cfg.PointScalars && !face, "bpDiffuseVSOutput",
+    "bpAmbientVisVSOutput", "specularColor * bpSpecularVSOutput");
   Replace(s.FS, "//VTK::Light::Impl", fimpl);
 }
