@@ -105,18 +105,18 @@ public:
   /// The shading frequencies (vtkShadingCore::ShadingFrequency's values).
   enum FrequencyType
   {
-    FACE = static_cast<int>(vtkShadingCore::ShadingFrequency::Face),
-    VERTEX = static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex),
-    FRAGMENT = static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment)
+    FACE = vtkShadingCore::FaceValue,
+    VERTEX = vtkShadingCore::VertexValue,
+    FRAGMENT = vtkShadingCore::FragmentValue
   };
 
   /// The falloff laws of positional lights (vtkShadingCore::Falloff's values).
   enum FalloffType
   {
     /// 1 / max(r^2, MinimumDistance^2)
-    INVERSE_SQUARE = static_cast<int>(vtkShadingCore::Falloff::InverseSquare),
+    INVERSE_SQUARE = vtkShadingCore::InverseSquareValue,
     /// 1 / (c0 + c1 r + c2 r^2), vtkLight::GetAttenuationValues()
-    VTK_ATTENUATION = static_cast<int>(vtkShadingCore::Falloff::VTKAttenuation)
+    VTK_ATTENUATION = vtkShadingCore::VTKAttenuationValue
   };
 
   /// Maximum number of lights (switched on) that are evaluated; further lights are ignored.

@@ -12,20 +12,32 @@
 namespace vtkShadingCore
 {
 
+/// The values, as plain constants: VTK's wrapping tools read the VTK classes' enums (FACE, ...,
+/// INVERSE_SQUARE, ...) that are defined from them, which they cannot do through a cast.
+enum ShadingValues : int
+{
+  FaceValue = 0,
+  VertexValue = 1,
+  FragmentValue = 2,
+  InverseSquareValue = 0,
+  VTKAttenuationValue = 1
+};
+
 /// Where the model is evaluated: once per triangle, per vertex (colours interpolated), or per
 /// fragment (normals interpolated).
 enum class ShadingFrequency : int
 {
-  Face = 0,
-  Vertex = 1,
-  Fragment = 2
+  Face = FaceValue,
+  Vertex = VertexValue,
+  Fragment = FragmentValue
 };
 
 /// How a positional light falls off with distance r.
 enum class Falloff : int
 {
-  InverseSquare = 0, ///< the seed's physical 1/r^2
-  VTKAttenuation = 1 ///< 1 / (c0 + c1 r + c2 r^2) with the light's attenuation values
+  InverseSquare = InverseSquareValue, ///< the seed's physical 1/r^2
+  VTKAttenuation =
+    VTKAttenuationValue ///< 1 / (c0 + c1 r + c2 r^2) with the light's attenuation values
 };
 
 /// "Face", "Vertex", "Fragment" (or "Unknown" for a value out of range).

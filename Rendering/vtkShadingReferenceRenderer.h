@@ -46,28 +46,18 @@ public:
   ///@{
   /// Shading frequency: vtkBlinnPhongPass's FACE, VERTEX or FRAGMENT (the values of
   /// vtkShadingCore::ShadingFrequency). Default FRAGMENT.
-  vtkSetClampMacro(Frequency, int, static_cast<int>(vtkShadingCore::ShadingFrequency::Face),
-    static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment));
+  vtkSetClampMacro(Frequency, int, vtkShadingCore::FaceValue, vtkShadingCore::FragmentValue);
   vtkGetMacro(Frequency, int);
-  void SetFrequencyToFace()
-  {
-    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Face));
-  }
-  void SetFrequencyToVertex()
-  {
-    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Vertex));
-  }
-  void SetFrequencyToFragment()
-  {
-    this->SetFrequency(static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment));
-  }
+  void SetFrequencyToFace() { this->SetFrequency(vtkShadingCore::FaceValue); }
+  void SetFrequencyToVertex() { this->SetFrequency(vtkShadingCore::VertexValue); }
+  void SetFrequencyToFragment() { this->SetFrequency(vtkShadingCore::FragmentValue); }
   ///@}
 
   ///@{
   /// Falloff of positional lights, one of vtkBlinnPhongPass's (INVERSE_SQUARE, VTK_ATTENUATION).
   /// Default INVERSE_SQUARE (the seed's 1/r^2).
-  vtkSetClampMacro(Falloff, int, static_cast<int>(vtkShadingCore::Falloff::InverseSquare),
-    static_cast<int>(vtkShadingCore::Falloff::VTKAttenuation));
+  vtkSetClampMacro(
+    Falloff, int, vtkShadingCore::InverseSquareValue, vtkShadingCore::VTKAttenuationValue);
   vtkGetMacro(Falloff, int);
   ///@}
 
@@ -117,8 +107,8 @@ protected:
   vtkShadingReferenceRenderer();
   ~vtkShadingReferenceRenderer() override;
 
-  int Frequency = static_cast<int>(vtkShadingCore::ShadingFrequency::Fragment);
-  int Falloff = static_cast<int>(vtkShadingCore::Falloff::InverseSquare);
+  int Frequency = vtkShadingCore::FragmentValue;
+  int Falloff = vtkShadingCore::InverseSquareValue;
   int NumberOfBVHBuilds = 0;
   bool Shadows = false;
   int AmbientOcclusionSamples = 0;
