@@ -17,4 +17,5 @@ target_link_libraries(vtkshading_examples_common PRIVATE X11::X11)
 # target vtkshading_testcommon links this library).
 target_sources(vtkshading_examples_common PRIVATE vtkShadingTiming.cxx vtkShadingTiming.h
   vtkShadingAnalyticMeshes.cxx vtkShadingAnalyticMeshes.h)
-target_link_libraries(vtkshading_examples_common PUBLIC VTK::CommonCore VTK::CommonDataModel)
+target_link_libraries(vtkshading_examples_common PUBLIC VTK::CommonCore VTK::CommonDataModel
+  PRIVATE vtkShadingRenderingCore) # vtkShadingFloat.h: Pi

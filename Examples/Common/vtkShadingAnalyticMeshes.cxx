@@ -6,6 +6,7 @@
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+#include "vtkShadingFloat.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +46,7 @@ AnalyticMesh SphereTopology(int nTheta, int nPhi, double jitter, MapFn map, cons
 {
   AnalyticMesh m;
   m.Name = name;
-  const double pi = 3.14159265358979323846;
+  const double pi = vtkShadingCore::Pi;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToFloat();
   const int rings = nPhi - 2;
@@ -143,7 +144,7 @@ AnalyticMesh Torus(int nU, int nV, double jitter, double R, double r)
 {
   AnalyticMesh m;
   m.Name = jitter > 0 ? "torus-jittered" : "torus";
-  const double pi = 3.14159265358979323846;
+  const double pi = vtkShadingCore::Pi;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToFloat();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(nU) * nV);
@@ -247,7 +248,7 @@ AngularError CompareNormals(vtkDataArray* normals, const std::vector<double>& ex
                  cz = v[0] * x[1] - v[1] * x[0];
     const double ang =
       std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), v[0] * x[0] + v[1] * x[1] + v[2] * x[2]) *
-      180.0 / 3.14159265358979323846;
+      180.0 / vtkShadingCore::Pi;
     sum += ang;
     e.Max = ang > e.Max ? ang : e.Max;
   }

@@ -5,3 +5,5 @@
 include_guard(GLOBAL)
 add_library(vtkshading_study_model INTERFACE)
 target_include_directories(vtkshading_study_model INTERFACE "${CMAKE_CURRENT_LIST_DIR}")
+# The truth uses the rendering core (vtkBlinnPhongCore.h, vtkShadingFloat.h).
+target_link_libraries(vtkshading_study_model INTERFACE vtkShadingRenderingCore)

@@ -20,6 +20,8 @@
 #ifndef vtkShadingStudyTruth_h
 #define vtkShadingStudyTruth_h
 
+#include "vtkShadingFloat.h" // Pi, Radians
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -95,7 +97,7 @@ inline V3 PixelRay(const Camera& cam, int i, int j, int w, int h)
   const V3 forward = Normalize(cam.FocalPoint - cam.Position);
   const V3 right = Normalize(Cross(forward, cam.ViewUp));
   const V3 up = Cross(right, forward);
-  const double halfH = std::tan(cam.ViewAngle * 3.14159265358979323846 / 360.0);
+  const double halfH = std::tan(0.5 * vtkShadingCore::Radians(cam.ViewAngle));
   const double halfW = halfH * static_cast<double>(w) / h;
   const double sx = ((i + 0.5) / w * 2.0 - 1.0) * halfW;
   const double sy = ((j + 0.5) / h * 2.0 - 1.0) * halfH;

@@ -194,7 +194,7 @@ TEST(StudyTruth, PixelRaysMatchVTKPerspective)
   EXPECT_LT(bl.Y, 0.0);
   // The top row's centre is (h - 1) / h of the half view angle up (vertical angle).
   const V3 top = PixelRay(cam, 100, h - 1, w, h);
-  const double pi = 3.14159265358979323846;
+  const double pi = vtkShadingCore::Pi;
   EXPECT_NEAR(top.Y / -top.Z, std::tan(15.0 * pi / 180.0) * (h - 1.0) / h, 1e-14);
   // The right column: the aspect w/h times as far.
   const V3 right = PixelRay(cam, w - 1, 50, w, h);
