@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <utility>
 
-namespace vtkShadingTest
+namespace vtkShadingExamples
 {
 
 namespace
@@ -256,4 +256,4 @@ AngularError CompareNormals(vtkDataArray* normals, const std::vector<double>& ex
   return e;
 }
 
-} // namespace vtkShadingTest
+} // namespace vtkShadingExamples

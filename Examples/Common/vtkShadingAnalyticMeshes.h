@@ -12,11 +12,11 @@
  * with independent moves of up to j cells a triangle keeps its orientation only while
  * (2j)^2 < (1 - 2j)^2, so larger jitter folds some triangles over.
  *
- *   vtkShadingTest::AnalyticMesh m = vtkShadingTest::Sphere(64, 33, 0.2);
+ *   vtkShadingExamples::AnalyticMesh m = vtkShadingExamples::Sphere(64, 33, 0.2);
  *   // ... compute normals of m.Mesh ...
- *   vtkShadingTest::AngularError e = vtkShadingTest::CompareNormals(normals, m.Normals);
+ *   vtkShadingExamples::AngularError e = vtkShadingExamples::CompareNormals(normals, m.Normals);
  *
- * (The namespace keeps the name it had in Testing/Common, where these helpers were first.)
+ * (Namespace vtkShadingExamples; they were in Testing/Common before.)
  */
 #ifndef vtkShadingAnalyticMeshes_h
 #define vtkShadingAnalyticMeshes_h
@@ -30,7 +30,7 @@
 
 class vtkDataArray;
 
-namespace vtkShadingTest
+namespace vtkShadingExamples
 {
 
 /// A triangle mesh of an analytic surface and its exact normals.
@@ -69,6 +69,6 @@ struct AngularError
 /// The angular error of `normals` (one tuple per point) against `exact` (3 per point).
 AngularError CompareNormals(vtkDataArray* normals, const std::vector<double>& exact);
 
-} // namespace vtkShadingTest
+} // namespace vtkShadingExamples
 
 #endif

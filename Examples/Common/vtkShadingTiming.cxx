@@ -5,7 +5,7 @@
 #include <chrono>
 #include <fstream>
 
-namespace vtkShadingTest
+namespace vtkShadingExamples
 {
 
 double NowMs()
@@ -42,4 +42,4 @@ std::string CPUModel()
   return "unknown";
 }
 
-} // namespace vtkShadingTest
+} // namespace vtkShadingExamples

@@ -3,9 +3,9 @@
  * Timing helpers of the study and the benchmarks: wall-clock milliseconds on the steady clock,
  * the time of a call, medians, and the CPU's model name (for reports).
  *
- *   const double ms = vtkShadingTest::MedianMs([&] { filter->Update(); }, 5);
+ *   const double ms = vtkShadingExamples::MedianMs([&] { filter->Update(); }, 5);
  *
- * (The namespace keeps the name it had in Testing/Common, where these helpers were first.)
+ * (Namespace vtkShadingExamples; they were in Testing/Common before.)
  */
 #ifndef vtkShadingTiming_h
 #define vtkShadingTiming_h
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace vtkShadingTest
+namespace vtkShadingExamples
 {
 
 /// Milliseconds on the steady clock (an arbitrary origin: only differences mean something).
@@ -46,6 +46,6 @@ double MedianMs(F&& f, int reps)
 /// The "model name" of /proc/cpuinfo, or "unknown".
 std::string CPUModel();
 
-} // namespace vtkShadingTest
+} // namespace vtkShadingExamples
 
 #endif

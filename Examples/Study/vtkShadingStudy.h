@@ -13,8 +13,8 @@
 
 namespace vtkShadingStudy
 {
-using vtkShadingTest::MedianMs;
-using vtkShadingTest::NowMs;
+using vtkShadingExamples::MedianMs;
+using vtkShadingExamples::NowMs;
 
 /// The study's images (GPU frames, CPU reference and truth) are kImageSize x kImageSize.
 constexpr int kImageSize = 256;

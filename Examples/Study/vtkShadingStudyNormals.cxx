@@ -18,7 +18,7 @@
 #include <functional>
 #include <sstream>
 
-using namespace vtkShadingTest;
+using namespace vtkShadingExamples;
 
 namespace
 {

@@ -290,7 +290,7 @@ void WriteReport(const std::vector<Row>& rows, const ReportInfo& info, const std
      << "- mode: " << ModeName(info.Mode) << ", " << rows.size() << " configurations, wall time "
      << Fmt("%.0f", info.WallS) << " s (" << date << ")\n"
      << "- OpenGL renderer: " << info.GLRenderer << "\n"
-     << "- CPU: " << vtkShadingTest::CPUModel() << " ("
+     << "- CPU: " << vtkShadingExamples::CPUModel() << " ("
      << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads, SMP " << vtkSMPTools::GetBackend()
      << ")\n"
      << "- images: " << kImageSize << "x" << kImageSize << ", one sample per pixel; truth images "

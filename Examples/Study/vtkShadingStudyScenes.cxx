@@ -252,13 +252,13 @@ vtkSmartPointer<vtkPolyData> SurfaceMesh(const std::string& surface, int n)
 {
   if (surface == "sphere")
   {
-    return vtkShadingTest::Sphere(n, n / 2 + 1).Mesh;
+    return vtkShadingExamples::Sphere(n, n / 2 + 1).Mesh;
   }
   if (surface == "ellipsoid")
   {
-    return vtkShadingTest::Ellipsoid(n, n / 2 + 1).Mesh;
+    return vtkShadingExamples::Ellipsoid(n, n / 2 + 1).Mesh;
   }
-  return vtkShadingTest::Torus(n, n / 2).Mesh;
+  return vtkShadingExamples::Torus(n, n / 2).Mesh;
 }
 
 vtkSmartPointer<vtkPolyData> WithNormals(vtkPolyData* mesh, int weighting, double* ms, int reps)
@@ -306,7 +306,7 @@ std::vector<vtkSmartPointer<vtkPolyData>> FalloffMeshes(int n)
   tri->SetInputConnection(plane->GetOutputPort());
   tri->Update();
   vtkSmartPointer<vtkPolyData> p = PointsAndPolys(tri->GetOutput());
-  vtkSmartPointer<vtkPolyData> s = vtkShadingTest::Sphere(n, n / 2 + 1).Mesh;
+  vtkSmartPointer<vtkPolyData> s = vtkShadingExamples::Sphere(n, n / 2 + 1).Mesh;
   vtkPoints* sp = s->GetPoints();
   for (vtkIdType i = 0; i < sp->GetNumberOfPoints(); ++i)
   {

@@ -252,7 +252,7 @@ int main(int argc, char* argv[])
   vtkBlinnPhongPass* pass = views[3].Pass;
 
   std::printf("vtkshading-bench-pass\n");
-  std::printf("CPU: %s\n", vtkShadingTest::CPUModel().c_str());
+  std::printf("CPU: %s\n", vtkShadingExamples::CPUModel().c_str());
   std::printf("%s\n", RendererString(views[0].Window).c_str());
   std::printf("load average at start: %s\n", LoadAverage().c_str());
   std::printf("window %dx%d offscreen, no MSAA; mesh %lld points, %lld triangles (sphere %dx%d, "
@@ -292,7 +292,7 @@ int main(int argc, char* argv[])
     views[k].Window->GetPixelData(width / 2, height / 2, width / 2, height / 2, 0, pixel, 0);
     const unsigned char* px = pixel->GetPointer(0);
     const bool lit = px[0] > 30 || px[1] > 30 || px[2] > 30;
-    rows.push_back({ configs[k].Name, vtkShadingTest::Median(times[k]),
+    rows.push_back({ configs[k].Name, vtkShadingExamples::Median(times[k]),
       *std::min_element(times[k].begin(), times[k].end()), lit });
     rewrites += views[k].Pass ? views[k].Pass->GetNumberOfShaderBuilds() : 0;
   }

@@ -63,9 +63,9 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 using vtkShadingCore::RayService;
-using vtkShadingTest::CPUModel;
-using vtkShadingTest::Median;
-using vtkShadingTest::TimeMs;
+using vtkShadingExamples::CPUModel;
+using vtkShadingExamples::Median;
+using vtkShadingExamples::TimeMs;
 
 // A triangulated vtkPolyData with point normals as a ReferenceMesh (world coordinates).
 vtkShadingCore::ReferenceMesh ToMesh(vtkPolyData* pd, const glm::dvec3& diffuse)

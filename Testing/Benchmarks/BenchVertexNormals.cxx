@@ -45,8 +45,8 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
-using vtkShadingTest::Median;
-using vtkShadingTest::TimeMs;
+using vtkShadingExamples::Median;
+using vtkShadingExamples::TimeMs;
 
 struct Row
 {
@@ -177,7 +177,7 @@ int main(int argc, char* argv[])
   Bench("vtkSphereSource " + std::to_string(res) + "x" + std::to_string(res), sphere->GetOutput(),
     reps, true);
   Bench("same sphere, points randomly renumbered",
-    vtkShadingTest::PermutePoints(sphere->GetOutput()), reps, false);
+    vtkShadingExamples::PermutePoints(sphere->GetOutput()), reps, false);
 
   vtkNew<vtkPLYReader> reader;
   reader->SetFileName(VTKSHADING_DATA_DIR "/bunny.ply");

@@ -24,6 +24,7 @@
 #include <sstream>
 
 using namespace vtkShadingTest;
+using namespace vtkShadingExamples;
 
 namespace
 {

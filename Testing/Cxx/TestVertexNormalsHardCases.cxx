@@ -16,6 +16,7 @@
 #include <limits>
 
 using namespace vtkShadingTest;
+using namespace vtkShadingExamples;
 
 namespace
 {
