@@ -7,9 +7,21 @@ add_library(vtkShadingNormalsCore INTERFACE)
 target_include_directories(vtkShadingNormalsCore INTERFACE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 
+# vtkVertexNormals runs in stages, one private file each (see vtkVertexNormals.cxx); the private
+# headers are not installed.
 vtk_module_add_module(vtkShading::Filters
   CLASSES vtkVertexNormals
-  PRIVATE_HEADERS vtkShadingNormalsCore.h)
+  SOURCES
+    vtkVertexNormalsAccumulate.cxx
+    vtkVertexNormalsCellNormals.cxx
+    vtkVertexNormalsPoints.cxx
+    vtkVertexNormalsTopology.cxx
+  PRIVATE_HEADERS
+    vtkShadingNormalsCore.h
+    vtkVertexNormalsAccumulate.h
+    vtkVertexNormalsCellNormals.h
+    vtkVertexNormalsPoints.h
+    vtkVertexNormalsTopology.h)
 vtk_module_link(vtkShading::Filters PRIVATE vtkShadingNormalsCore)
 # Determinism: no contraction into FMA, so every thread and inlined copy rounds the same way.
 vtk_module_compile_options(vtkShading::Filters PRIVATE -ffp-contract=off)

@@ -1,0 +1,446 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkVertexNormalsAccumulate.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkShadingNormalsCore.h"
+#include "vtkVertexNormals.h"
+#include "vtkVertexNormalsPoints.h"
+#include "vtkVertexNormalsTopology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+namespace
+{
+using namespace vtkVertexNormalsPrivate;
+using vtkShadingCore::NormalWeighting;
+using vtkShadingCore::Vec3;
+
+struct alignas(16) Accumulator
+{
+  float X, Y, Z, L1;
+};
+
+inline bool InBlock(vtkIdType id, vtkIdType b0, vtkIdType bn)
+{
+  return static_cast<uint64_t>(id - b0) < static_cast<uint64_t>(bn);
+}
+
+inline void Add(Accumulator& a, const vtkShadingCore::Corner& c)
+{
+  a.X += c.x;
+  a.Y += c.y;
+  a.Z += c.z;
+  a.L1 += c.l1;
+}
+
+// The sums of the points one block owns, [Begin, Begin + Size): Acc[i] belongs to point
+// Begin + i, and Acc[Size] is a sink slot that takes the corners of other points (never read).
+struct BlockSums
+{
+  vtkIdType Begin;
+  vtkIdType Size;
+  Accumulator* Acc;
+};
+
+// Triangles [Begin, End) of a connectivity array of 3 ids per triangle.
+template <typename TIdT>
+struct TriangleRange
+{
+  const TIdT* Conn;
+  vtkIdType Begin;
+  vtkIdType End;
+  bool SafeLoads; // no triangle uses the last point
+};
+
+// The ids of one triangle's corners and whether each is a point of the block.
+struct CornerIds
+{
+  vtkIdType Id[3];
+  bool In[3];
+};
+
+template <typename TIdT>
+VTKSHADING_HOT CornerIds LocateCorners(const TIdT* tri, vtkIdType b0, vtkIdType bn)
+{
+  const vtkIdType i0 = tri[0], i1 = tri[1], i2 = tri[2];
+  return { { i0, i1, i2 }, { InBlock(i0, b0, bn), InBlock(i1, b0, bn), InBlock(i2, b0, bn) } };
+}
+
+// Turns the n sums of a block into unit normals (or the fallback). Returns the fallbacks.
+VTKSHADING_HOT vtkIdType FinalizeBlock(
+  const Accumulator* acc, vtkIdType n, const float fallback[3], float* out)
+{
+  vtkIdType fallbacks = 0;
+  vtkIdType i = 0;
+#if VTKSHADING_CORE_SSE2
+  for (; i + 4 <= n; i += 4)
+  {
+    fallbacks += vtkShadingCore::sse::FinalizeNormals4(
+      reinterpret_cast<const float*>(acc + i), fallback, out + 3 * i);
+  }
+#endif
+  for (; i < n; ++i)
+  {
+    const float sum[3] = { acc[i].X, acc[i].Y, acc[i].Z };
+    if (!vtkShadingCore::FinalizeNormal(sum, acc[i].L1, fallback, out + 3 * i))
+    {
+      ++fallbacks;
+    }
+  }
+  return fallbacks;
+}
+
+// The per-block work: accumulate every contribution to points of the block, in cell order,
+// then normalise the block's sums.
+template <NormalWeighting W, typename PT, typename IdT>
+struct BlockWorker
+{
+  const PT* Pts;
+  vtkIdType LastPoint;
+  bool PoorLocality;
+  CellsView<IdT> Polys;
+  const vtkIdType* StripTris;
+  const std::vector<Chunk>* Chunks;
+  const std::vector<std::vector<int>>* BlockChunks;
+  const std::vector<vtkIdType>* BlockStart;
+  float Scale;
+  float Fallback[3];
+  float* Normals;
+  vtkSMPThreadLocal<std::vector<Accumulator>> Scratch;
+  vtkSMPThreadLocal<vtkIdType> Fallbacks;
+  vtkSMPThreadLocal<vtkIdType> Degenerate;
+
+  Vec3<PT> P(vtkIdType i) const
+  {
+    const PT* p = this->Pts + 3 * i;
+    return { p[0], p[1], p[2] };
+  }
+
+#if VTKSHADING_CORE_SSE2
+  // Four floats from point i (lane 3 belongs to the next point, or is 0 for the last point).
+  __m128 Load(vtkIdType i) const
+  {
+    const float* p = reinterpret_cast<const float*>(this->Pts) + 3 * i;
+    return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_set_ps(0.0f, p[2], p[1], p[0]);
+  }
+
+  // Prefetch distance (triangles) when point ids jump around memory (poor locality).
+  static constexpr vtkIdType kPrefetch = 12;
+
+  // Random point ids: fetch the points and accumulators of a later triangle now, so the cache
+  // misses overlap instead of queueing (prefetches of foreign addresses are harmless).
+  template <typename TIdT>
+  VTKSHADING_HOT void PrefetchTriangle(
+    const TIdT* far, vtkIdType b0, vtkIdType bn, const float* a) const
+  {
+    const float* pts = reinterpret_cast<const float*>(this->Pts);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType id = far[k];
+      _mm_prefetch(reinterpret_cast<const char*>(pts + 3 * id), _MM_HINT_T0);
+      if (InBlock(id, b0, bn))
+      {
+        _mm_prefetch(reinterpret_cast<const char*>(a + 4 * (id - b0)), _MM_HINT_T0);
+      }
+    }
+  }
+
+  template <bool Prefetch, typename TIdT>
+  void TrianglesSSE(
+    const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
+  {
+    const TIdT* conn = tris.Conn;
+    const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
+    const bool safeLoads = tris.SafeLoads;
+    __m128 c[3];
+    float* a = reinterpret_cast<float*>(block.Acc);
+    const float* pts = reinterpret_cast<const float*>(this->Pts);
+    for (vtkIdType t = c0; t < c1; ++t)
+    {
+      const TIdT* tri = conn + 3 * t;
+      if (Prefetch && t + kPrefetch < c1)
+      {
+        this->PrefetchTriangle(tri + 3 * kPrefetch, b0, bn, a);
+      }
+      const CornerIds v = LocateCorners(tri, b0, bn);
+      if (!(v.In[0] | v.In[1] | v.In[2]))
+      {
+        continue;
+      }
+      const __m128 p0 = safeLoads ? _mm_loadu_ps(pts + 3 * v.Id[0]) : this->Load(v.Id[0]);
+      const __m128 p1 = safeLoads ? _mm_loadu_ps(pts + 3 * v.Id[1]) : this->Load(v.Id[1]);
+      const __m128 p2 = safeLoads ? _mm_loadu_ps(pts + 3 * v.Id[2]) : this->Load(v.Id[2]);
+      if (!vtkShadingCore::sse::TriangleCorners<W>(p0, p1, p2, this->Scale, c))
+      {
+        degenerate += v.In[0] ? 1 : 0;
+        continue;
+      }
+      // Corners outside the block go to the sink slot at index bn (never read): no branches.
+      float* q0 = a + 4 * (v.In[0] ? v.Id[0] - b0 : bn);
+      float* q1 = a + 4 * (v.In[1] ? v.Id[1] - b0 : bn);
+      float* q2 = a + 4 * (v.In[2] ? v.Id[2] - b0 : bn);
+      _mm_store_ps(q0, _mm_add_ps(_mm_load_ps(q0), c[0]));
+      _mm_store_ps(q1, _mm_add_ps(_mm_load_ps(q1), c[1]));
+      _mm_store_ps(q2, _mm_add_ps(_mm_load_ps(q2), c[2]));
+    }
+  }
+#endif
+
+  // Face normals and weights of triangles [Begin, End), added to the sums of the block's points.
+  template <typename TIdT>
+  void Triangles(
+    const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
+  {
+#if VTKSHADING_CORE_SSE2
+    if (std::is_same<PT, float>::value)
+    {
+      if (this->PoorLocality)
+      {
+        this->TrianglesSSE<true>(tris, block, degenerate);
+      }
+      else
+      {
+        this->TrianglesSSE<false>(tris, block, degenerate);
+      }
+      return;
+    }
+#endif
+    const TIdT* conn = tris.Conn;
+    const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
+    Accumulator* acc = block.Acc;
+    vtkShadingCore::Corner c[3];
+    for (vtkIdType t = c0; t < c1; ++t)
+    {
+      const CornerIds v = LocateCorners(conn + 3 * t, b0, bn);
+      if (!(v.In[0] | v.In[1] | v.In[2]))
+      {
+        continue;
+      }
+      if (!vtkShadingCore::TriangleCorners<W>(
+            this->P(v.Id[0]), this->P(v.Id[1]), this->P(v.Id[2]), this->Scale, c))
+      {
+        degenerate += v.In[0] ? 1 : 0;
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (v.In[k])
+        {
+          Add(acc[v.Id[k] - b0], c[k]);
+        }
+      }
+    }
+  }
+
+  // Polys [c0, c1) of any size: triangles as above, larger polygons by Newell's normal.
+  void Polygons(vtkIdType c0, vtkIdType c1, const BlockSums& block, vtkIdType& degenerate) const
+  {
+    const vtkIdType b0 = block.Begin, bn = block.Size;
+    Accumulator* acc = block.Acc;
+    const IdT* off = this->Polys.Offsets;
+    const IdT* conn = this->Polys.Conn;
+    for (vtkIdType c = c0; c < c1; ++c)
+    {
+      const IdT* ids = conn + off[c];
+      const int n = static_cast<int>(off[c + 1] - off[c]);
+      bool any = false;
+      for (int i = 0; i < n; ++i)
+      {
+        any |= InBlock(ids[i], b0, bn);
+      }
+      if (!any)
+      {
+        continue;
+      }
+      if (n < 3)
+      {
+        degenerate += InBlock(n > 0 ? ids[0] : -1, b0, bn) ? 1 : 0;
+        continue;
+      }
+      if (n == 3)
+      {
+        this->Triangles(TriangleRange<IdT>{ ids, 0, 1, false }, block, degenerate);
+        continue;
+      }
+      const Vec3<PT> origin = this->P(ids[0]);
+      auto rel = [&](int i)
+      { return vtkShadingCore::Cast<double>(vtkShadingCore::Sub(this->P(ids[i]), origin)); };
+      auto emit = [&](int i, const Vec3<float>& v)
+      {
+        if (InBlock(ids[i], b0, bn))
+        {
+          Add(acc[ids[i] - b0], vtkShadingCore::MakeCorner(v));
+        }
+      };
+      if (!vtkShadingCore::PolygonCorners<W>(n, rel, this->Scale, emit))
+      {
+        degenerate += InBlock(ids[0], b0, bn) ? 1 : 0;
+      }
+    }
+  }
+
+  // Every chunk that touches block b, in cell order.
+  VTKSHADING_HOT void AccumulateBlock(
+    vtkIdType b, const BlockSums& block, vtkIdType& degenerate) const
+  {
+    for (int k : (*this->BlockChunks)[b])
+    {
+      const Chunk& ch = (*this->Chunks)[k];
+      switch (ch.Kind)
+      {
+        case PolyTriangles:
+          this->Triangles(TriangleRange<IdT>{ this->Polys.Conn, ch.Begin, ch.End, ch.SafeLoads },
+            block, degenerate);
+          break;
+        case PolyGeneral:
+          this->Polygons(ch.Begin, ch.End, block, degenerate);
+          break;
+        default:
+          this->Triangles(
+            TriangleRange<vtkIdType>{ this->StripTris, ch.Begin, ch.End, ch.SafeLoads }, block,
+            degenerate);
+          break;
+      }
+    }
+  }
+
+  void Initialize()
+  {
+    this->Fallbacks.Local() = 0;
+    this->Degenerate.Local() = 0;
+  }
+
+  void operator()(vtkIdType firstBlock, vtkIdType lastBlock)
+  {
+    std::vector<Accumulator>& scratch = this->Scratch.Local();
+    vtkIdType& fallbacks = this->Fallbacks.Local();
+    vtkIdType& degenerate = this->Degenerate.Local();
+    for (vtkIdType b = firstBlock; b < lastBlock; ++b)
+    {
+      const vtkIdType b0 = (*this->BlockStart)[b];
+      const vtkIdType bn = (*this->BlockStart)[b + 1] - b0;
+      if (static_cast<vtkIdType>(scratch.size()) < bn + 1)
+      {
+        scratch.resize(bn + 1); // + the sink slot
+      }
+      Accumulator* acc = scratch.data();
+      std::fill(acc, acc + bn, Accumulator{ 0.f, 0.f, 0.f, 0.f });
+      this->AccumulateBlock(b, BlockSums{ b0, bn, acc }, degenerate);
+      fallbacks += FinalizeBlock(acc, bn, this->Fallback, this->Normals + 3 * b0);
+    }
+  }
+
+  void Reduce() {}
+};
+
+// The main pass for one weighting, point type and id type: the blocks in a few waves.
+template <NormalWeighting W, typename PT, typename IdT>
+AccumulateCounts RunBlocks(const AccumulateInput& input, const PT* pts, float* normals)
+{
+  const TopologyCache& topo = *input.Topology;
+  BlockWorker<W, PT, IdT> worker;
+  worker.Pts = pts;
+  worker.LastPoint = static_cast<vtkIdType>(topo.BlockStart.back()) - 1;
+  worker.PoorLocality = !topo.GoodLocality;
+  if (input.Polys && input.Polys->GetNumberOfCells() > 0)
+  {
+    worker.Polys = MakeView<IdT>(input.Polys);
+  }
+  worker.StripTris = topo.StripTris.data();
+  worker.Chunks = &topo.Chunks;
+  worker.BlockChunks = &topo.BlockChunks;
+  worker.BlockStart = &topo.BlockStart;
+  worker.Scale = input.Scale;
+  std::copy(input.Fallback, input.Fallback + 3, worker.Fallback);
+  worker.Normals = normals;
+  const vtkIdType nBlocks = static_cast<vtkIdType>(topo.BlockChunks.size());
+  // A few waves so progress can be reported from the calling thread.
+  const vtkIdType waves = nBlocks >= 8 ? 4 : 1;
+  for (vtkIdType w = 0; w < waves; ++w)
+  {
+    const vtkIdType b0 = nBlocks * w / waves, b1 = nBlocks * (w + 1) / waves;
+    vtkSMPTools::For(b0, b1, 1, worker);
+    input.Progress->UpdateProgress(
+      0.3 + 0.6 * static_cast<double>(w + 1) / static_cast<double>(waves));
+  }
+  AccumulateCounts counts;
+  for (vtkIdType v : worker.Fallbacks)
+  {
+    counts.Fallbacks += v;
+  }
+  for (vtkIdType v : worker.Degenerate)
+  {
+    counts.Degenerate += v;
+  }
+  return counts;
+}
+
+template <typename PT, typename IdT>
+AccumulateCounts DispatchWeighting(const AccumulateInput& input, const PT* pts, float* normals)
+{
+  switch (input.Weighting)
+  {
+    case vtkVertexNormals::UNIFORM:
+      return RunBlocks<NormalWeighting::Uniform, PT, IdT>(input, pts, normals);
+    case vtkVertexNormals::ANGLE:
+      return RunBlocks<NormalWeighting::Angle, PT, IdT>(input, pts, normals);
+    case vtkVertexNormals::MAX:
+      return RunBlocks<NormalWeighting::Max, PT, IdT>(input, pts, normals);
+    default:
+      return RunBlocks<NormalWeighting::Area, PT, IdT>(input, pts, normals);
+  }
+}
+} // namespace
+
+namespace vtkVertexNormalsPrivate
+{
+//------------------------------------------------------------------------------
+float ContributionScale(const double bounds[6], int weighting)
+{
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  double diag = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (!(diag > 0.0) || !std::isfinite(diag))
+  {
+    diag = 1.0;
+  }
+  float scale = 1.0f;
+  if (weighting == vtkVertexNormals::AREA)
+  {
+    scale = static_cast<float>(1.0 / (diag * diag));
+  }
+  else if (weighting == vtkVertexNormals::MAX)
+  {
+    scale = static_cast<float>(diag * diag);
+  }
+  if (!std::isfinite(scale) || !(scale > 0.0f))
+  {
+    scale = 1.0f;
+  }
+  return scale;
+}
+
+//------------------------------------------------------------------------------
+AccumulateCounts AccumulateNormals(const AccumulateInput& input, float* normals)
+{
+  const vtkIdType numPolys = input.Polys ? input.Polys->GetNumberOfCells() : 0;
+  const bool ids64 = numPolys == 0 || input.Polys->IsStorage64Bit();
+  AccumulateCounts counts;
+  input.Points->Visit(
+    [&](auto* pts)
+    {
+      DispatchIdType(ids64,
+        [&](auto id)
+        {
+          using PT = std::remove_const_t<std::remove_pointer_t<decltype(pts)>>;
+          counts = DispatchWeighting<PT, decltype(id)>(input, pts, normals);
+        });
+    });
+  return counts;
+}
+} // namespace vtkVertexNormalsPrivate
