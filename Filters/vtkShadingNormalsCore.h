@@ -71,6 +71,9 @@ inline const char* NormalWeightingName(NormalWeighting w)
   return "Unknown";
 }
 
+/// pi in double and in float (the angle weights and their SSE kernel).
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kPiF = 3.14159265358979324f;
 /// sin(angle) below which a face is recomputed in double precision (float error ~ eps/sin).
 constexpr double kIllConditioned = 1.0 / 16.0;
 /// |a x b| <= kDegenerate * |a| |b| (computed in double) marks a face with no usable normal.
@@ -171,7 +174,7 @@ VTKSHADING_HOT float Atan2NonNegative(float y, float x)
   }
   if (x < 0.0f)
   {
-    r = 3.14159265358979324f - r;
+    r = kPiF - r;
   }
   return r;
 }
@@ -422,7 +425,7 @@ inline bool PolygonCorners(int n, RelFn rel, float scale, EmitFn emit)
         double ang = std::atan2(Dot(x, unit), Dot(a, b));
         if (ang < 0.0)
         {
-          ang += 2.0 * 3.14159265358979323846;
+          ang += 2.0 * kPi;
         }
         c = Scale(unit, ang);
       }
@@ -541,8 +544,7 @@ VTKSHADING_HOT __m128 Atan2Positive(__m128 y, __m128 x)
   const __m128 lo = _mm_min_ps(y, ax);
   __m128 r = AtanUnit(_mm_div_ps(lo, hi));
   r = Select(_mm_cmpgt_ps(y, ax), _mm_sub_ps(_mm_set1_ps(1.57079632679489662f), r), r);
-  r =
-    Select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(3.14159265358979324f), r), r);
+  r = Select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(kPiF), r), r);
   return r;
 }
 
