@@ -78,6 +78,24 @@ private:
   RayCounts Total;
 };
 
+// Runs body(batch, i0, i1) over [begin, end) with vtkSMPTools, a batch per task, and returns
+// the rays of all of them.
+template <typename Body>
+RayCounts TraceInBlocks(
+  const vtkShadingCore::RayService& rays, vtkIdType begin, vtkIdType end, Body&& body)
+{
+  SharedCounts total;
+  vtkSMPTools::For(begin, end,
+    [&](vtkIdType i0, vtkIdType i1)
+    {
+      VisibilityBatch batch(rays);
+      body(batch, i0, i1);
+      batch.Flush();
+      total.Add(batch.Counts);
+    });
+  return total.Get();
+}
+
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -256,11 +274,9 @@ void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, RayCounts& coun
     h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
   inv->Invert();
   const bool parallel = cam->GetParallelProjection() != 0;
-  SharedCounts total;
-  vtkSMPTools::For(0, h,
-    [&](vtkIdType j0, vtkIdType j1)
+  counts += TraceInBlocks(rays, 0, h,
+    [&](VisibilityBatch& batch, vtkIdType j0, vtkIdType j1)
     {
-      VisibilityBatch batch(rays);
       std::vector<glm::dvec3> origins(w), directions(w);
       std::vector<vtkShadingCore::PrimaryHit> hits(w);
       std::vector<int> column(w);
@@ -297,10 +313,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, RayCounts& coun
           }
         }
       }
-      batch.Flush();
-      total.Add(batch.Counts);
     });
-  counts += total.Get();
 }
 
 //------------------------------------------------------------------------------
@@ -312,19 +325,14 @@ void vtkBlinnPhongVisibilityStage::TraceTriangles(
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
-  SharedCounts total;
-  vtkSMPTools::For(first, this->LastTriangle(mesh),
-    [&](vtkIdType t0, vtkIdType t1)
+  counts += TraceInBlocks(rays, first, this->LastTriangle(mesh),
+    [&](VisibilityBatch& batch, vtkIdType t0, vtkIdType t1)
     {
-      VisibilityBatch batch(rays);
       for (vtkIdType t = t0; t < t1; ++t)
       {
         batch.Add(rays.FaceShadePoint(static_cast<int32_t>(t), eye), base + (t - first) * stride);
       }
-      batch.Flush();
-      total.Add(batch.Counts);
     });
-  counts += total.Get();
 }
 
 //------------------------------------------------------------------------------
@@ -354,11 +362,9 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
   }
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
-  SharedCounts total;
-  vtkSMPTools::For(0, npts,
-    [&](vtkIdType v0, vtkIdType v1)
+  counts += TraceInBlocks(rays, 0, npts,
+    [&](VisibilityBatch& batch, vtkIdType v0, vtkIdType v1)
     {
-      VisibilityBatch batch(rays);
       for (vtkIdType v = v0; v < v1; ++v)
       {
         for (int side = 0; side < 2; ++side)
@@ -371,10 +377,7 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
           }
         }
       }
-      batch.Flush();
-      total.Add(batch.Counts);
     });
-  counts += total.Get();
 }
 
 //------------------------------------------------------------------------------
