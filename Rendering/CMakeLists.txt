@@ -40,6 +40,7 @@ endforeach ()
 vtk_module_add_module(vtkShading::Rendering
   CLASSES
     vtkBlinnPhongPass
+    vtkLightVisibility
     vtkShadingActorKeys
     vtkShadingReferenceRenderer
   NOWRAP_HEADERS

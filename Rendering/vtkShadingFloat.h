@@ -68,20 +68,26 @@ inline float NextFloatDown(float f)
 }
 
 /**
- * A bound (per component) on the error of the point sum_k b[k] q[k] computed from float vertices
- * q[k] (converted exactly to double) with weights b[k] that sum to 1, as a ray tracer in float
- * computes it: a few float epsilons of the magnitudes involved.
+ * A bound (per component) on the error of the point sum_k b[k] q[k] (k < n) computed from float
+ * vertices q[k] (converted exactly to double) with weights b[k] that sum to 1, as a ray tracer in
+ * float computes it: (n + 1) float epsilons of the magnitudes involved, plus two of the result.
  */
-inline glm::dvec3 InterpolationErrorBound(const glm::dvec3 q[3], const double b[3])
+inline glm::dvec3 InterpolationErrorBound(const glm::dvec3* q, const double* b, int n)
 {
   const double eps = std::numeric_limits<float>::epsilon();
   glm::dvec3 sum(0.0), mag(0.0);
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < n; ++k)
   {
     sum += b[k] * q[k];
     mag += std::fabs(b[k]) * glm::abs(q[k]);
   }
-  return 4.0 * eps * mag + 2.0 * eps * glm::abs(sum);
+  return (n + 1.0) * eps * mag + 2.0 * eps * glm::abs(sum);
+}
+
+/// The bound of a triangle's point (three corners).
+inline glm::dvec3 InterpolationErrorBound(const glm::dvec3 q[3], const double b[3])
+{
+  return InterpolationErrorBound(q, b, 3);
 }
 
 /**

@@ -45,6 +45,31 @@ glm::dvec3 TransformPoint(vtkMatrix4x4* m, const glm::dvec3& p)
 }
 }
 
+SceneLight LightAt(
+  vtkLight* light, const glm::dvec3& pos, const glm::dvec3& focal, vtkShadingCore::Falloff falloff)
+{
+  SceneLight s;
+  s.FocalPoint = focal;
+  vtkShadingCore::BlinnPhongLight& l = s.Light;
+  l.DiffuseI = light->GetIntensity() * V3(light->GetDiffuseColor());
+  l.SpecularI = light->GetIntensity() * V3(light->GetSpecularColor());
+  l.Positional = light->GetPositional() != 0;
+  l.Position = pos;
+  l.Mode = falloff;
+  l.Attenuation = V3(light->GetAttenuationValues());
+  const glm::dvec3 axis = focal - pos;
+  const double al = std::sqrt(glm::dot(axis, axis));
+  // Towards the light; a light whose focal point is its position points down -z.
+  l.ToLight = al > 0.0 ? -axis / al : glm::dvec3(0.0, 0.0, 1.0);
+  l.Spot = l.Positional && light->GetConeAngle() < 90.0;
+  l.SpotDirection = -l.ToLight;
+  l.CosCone = std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle()));
+  l.SpotExponent = std::max(0.0, light->GetExponent());
+  l.ShadowAttenuation =
+    std::min(1.0, std::max(0.0, static_cast<double>(light->GetShadowAttenuation())));
+  return s;
+}
+
 std::vector<SceneLight> Lights(vtkRenderer* renderer, vtkShadingCore::Falloff falloff)
 {
   std::vector<SceneLight> result;
@@ -61,7 +86,6 @@ std::vector<SceneLight> Lights(vtkRenderer* renderer, vtkShadingCore::Falloff fa
     {
       continue;
     }
-    SceneLight s;
     glm::dvec3 pos = V3(light->GetPosition()), focal = V3(light->GetFocalPoint());
     if (light->LightTypeIsHeadlight())
     {
@@ -78,28 +102,53 @@ std::vector<SceneLight> Lights(vtkRenderer* renderer, vtkShadingCore::Falloff fa
       pos = TransformPoint(lm, pos);
       focal = TransformPoint(lm, focal);
     }
+    SceneLight s = LightAt(light, pos, focal, falloff);
     s.FollowsCamera = !light->LightTypeIsSceneLight();
-    s.FocalPoint = focal;
-    vtkShadingCore::BlinnPhongLight& l = s.Light;
-    l.DiffuseI = light->GetIntensity() * V3(light->GetDiffuseColor());
-    l.SpecularI = light->GetIntensity() * V3(light->GetSpecularColor());
-    l.Positional = light->GetPositional() != 0;
-    l.Position = pos;
-    l.Mode = falloff;
-    l.Attenuation = V3(light->GetAttenuationValues());
-    const glm::dvec3 axis = focal - pos;
-    const double al = std::sqrt(glm::dot(axis, axis));
-    // Towards the light; a light whose focal point is its position points down -z.
-    l.ToLight = al > 0.0 ? -axis / al : glm::dvec3(0.0, 0.0, 1.0);
-    l.Spot = l.Positional && light->GetConeAngle() < 90.0;
-    l.SpotDirection = -l.ToLight;
-    l.CosCone = std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle()));
-    l.SpotExponent = std::max(0.0, light->GetExponent());
-    l.ShadowAttenuation =
-      std::min(1.0, std::max(0.0, static_cast<double>(light->GetShadowAttenuation())));
     result.push_back(s);
   }
   return result;
+}
+
+vtkIdType Triangulate(vtkPolyData* pd, std::vector<glm::u32vec3>& triangles)
+{
+  const vtkIdType n = pd->GetNumberOfPoints();
+  vtkNew<vtkIdList> ids;
+  auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    if (a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n)
+    {
+      triangles.push_back(
+        { static_cast<unsigned>(a), static_cast<unsigned>(b), static_cast<unsigned>(c) });
+    }
+  };
+  const size_t first = triangles.size();
+  vtkCellArray* polys = pd->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      addTri(ids->GetId(0), ids->GetId(k), ids->GetId(k + 1));
+    }
+  }
+  const vtkIdType polygonTriangles = static_cast<vtkIdType>(triangles.size() - first);
+  vtkCellArray* strips = pd->GetStrips();
+  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
+  {
+    strips->GetCellAtId(c, ids);
+    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
+    {
+      if (k & 1)
+      {
+        addTri(ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2));
+      }
+      else
+      {
+        addTri(ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2));
+      }
+    }
+  }
+  return polygonTriangles;
 }
 
 namespace
@@ -141,41 +190,7 @@ void AddMesh(vtkActor* actor, vtkPolyData* pd, vtkMatrix4x4* m, SceneMesh& sourc
       mesh.Normals[i] = vtkShadingCore::SafeNormalize(V3(w), glm::dvec3(0.0));
     }
   }
-  vtkNew<vtkIdList> ids;
-  auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c)
-  {
-    if (a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n)
-    {
-      mesh.Triangles.push_back(
-        { static_cast<unsigned>(a), static_cast<unsigned>(b), static_cast<unsigned>(c) });
-    }
-  };
-  vtkCellArray* polys = pd->GetPolys();
-  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
-  {
-    polys->GetCellAtId(c, ids);
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
-    {
-      addTri(ids->GetId(0), ids->GetId(k), ids->GetId(k + 1));
-    }
-  }
-  source.PolygonTriangles = static_cast<vtkIdType>(mesh.Triangles.size());
-  vtkCellArray* strips = pd->GetStrips();
-  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); ++c)
-  {
-    strips->GetCellAtId(c, ids);
-    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
-    {
-      if (k & 1)
-      {
-        addTri(ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2));
-      }
-      else
-      {
-        addTri(ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2));
-      }
-    }
-  }
+  source.PolygonTriangles = Triangulate(pd, mesh.Triangles);
   vtkProperty* prop = actor->GetProperty();
   const glm::dvec3 ac = V3(prop->GetAmbientColor()), dc = V3(prop->GetDiffuseColor()),
                    sc = V3(prop->GetSpecularColor());

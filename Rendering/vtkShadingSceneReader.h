@@ -22,6 +22,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkLight;
 class vtkPolyData;
 class vtkRenderer;
 
@@ -64,6 +65,22 @@ struct SceneMesh
  */
 VTKSHADINGRENDERING_EXPORT std::vector<SceneLight> Lights(
   vtkRenderer* renderer, vtkShadingCore::Falloff falloff);
+
+/**
+ * One vtkLight as the model sees it, at world position `pos` looking at `focal`: I = Intensity x
+ * DiffuseColor (diffuse) and x SpecularColor (specular), VTK's attenuation values, a spot when
+ * positional with a cone angle below 90 degrees, its ShadowAttenuation clamped to [0, 1].
+ */
+VTKSHADINGRENDERING_EXPORT SceneLight LightAt(
+  vtkLight* light, const glm::dvec3& pos, const glm::dvec3& focal, vtkShadingCore::Falloff falloff);
+
+/**
+ * Appends the triangles of `pd`'s polygons (fanned 0, k, k+1) and strips (split, alternate
+ * triangles flipped) to `triangles`, in cell order; ids out of range are skipped. Returns the
+ * number of triangles from polygons.
+ */
+VTKSHADINGRENDERING_EXPORT vtkIdType Triangulate(
+  vtkPolyData* pd, std::vector<glm::u32vec3>& triangles);
 
 /// What the lit props of a renderer ask of the model (the scene plan's inputs).
 struct SceneMaterials
