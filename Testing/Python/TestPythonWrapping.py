@@ -78,6 +78,27 @@ centre = img.GetScalarComponentAsDouble(32, 24, 0, 0)
 corner = img.GetScalarComponentAsDouble(0, 0, 0, 0)
 check(centre > 100 and corner == 0, "lit sphere on black (centre %g, corner %g)" % (centre, corner))
 
+# Light as data: a sphere lit from +z by a directional light, as point arrays.
+vis = vtkshading.vtkLightVisibility()
+vis.SetInputConnection(normals.GetOutputPort())
+sun = vtkLight()
+sun.SetPositional(False)
+sun.SetPosition(0, 0, 10)
+sun.SetFocalPoint(0, 0, 0)
+sun.SetIntensity(2.0)
+vis.AddLight(sun)
+vis.SetAmbientOcclusionSamples(4)
+vis.Update()
+out = vis.GetOutput().GetPointData()
+irr = out.GetArray("Irradiance")
+check(irr is not None and out.GetArray("LightVisibility").GetNumberOfComponents() == 1
+      and out.GetArray("AmbientOcclusion") is not None, "light visibility arrays")
+top = max(range(irr.GetNumberOfTuples()), key=lambda i: vis.GetOutput().GetPoint(i)[2])
+bottom = min(range(irr.GetNumberOfTuples()), key=lambda i: vis.GetOutput().GetPoint(i)[2])
+check(abs(irr.GetValue(top) - 2.0) < 1e-3 and irr.GetValue(bottom) == 0.0,
+      "irradiance 2 at the top, 0 at the bottom (%g, %g)" % (irr.GetValue(top), irr.GetValue(bottom)))
+check(vis.GetNumberOfRaysLastExecute() > 0, "rays counted")
+
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)
