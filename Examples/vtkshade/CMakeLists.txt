@@ -3,8 +3,8 @@
 vtkshading_find_vtk_components(RenderingOpenGL2 RenderingCore InteractionStyle
   FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
 
-add_executable(vtkshade vtkshade.cxx vtkshadeArguments.cxx vtkshadeErrors.cxx vtkshadeLoad.cxx
-  vtkshadeOutput.cxx vtkshadeScene.cxx)
+add_executable(vtkshade vtkshade.cxx vtkshadeArguments.cxx vtkshadeErrors.cxx
+  vtkshadeIrradiance.cxx vtkshadeLoad.cxx vtkshadeOutput.cxx vtkshadeScene.cxx)
 target_link_libraries(vtkshade PRIVATE vtkShading::Shading vtkshading_examples_common
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage)
@@ -25,17 +25,20 @@ add_test(NAME vtkshade.MakeInputs
   COMMAND "${CMAKE_COMMAND}" "-DDIR=${_dir}" -P "${CMAKE_CURRENT_SOURCE_DIR}/MakeInputs.cmake")
 set_tests_properties(vtkshade.MakeInputs PROPERTIES LABELS "cli" FIXTURES_SETUP vtkshade_inputs)
 
-# vtkshade_ok(NAME PNG SIZE [STDOUT regex] ARGS ...): renders and checks the image.
+# vtkshade_ok(NAME PNG SIZE [STDOUT regex] [FILE path [FILE_REGEX regex]] ARGS ...): renders
+# and checks the image (and that FILE is written, its text matching FILE_REGEX).
 function (vtkshade_ok name png size)
-  cmake_parse_arguments(PARSE_ARGV 3 _ok "" "STDOUT" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 3 _ok "" "STDOUT;FILE;FILE_REGEX" "ARGS")
   string(REPLACE ";" "|" _args "${_ok_ARGS}")
-  set(_stdout)
-  if (DEFINED _ok_STDOUT)
-    set(_stdout "-DSTDOUT=${_ok_STDOUT}")
-  endif ()
+  set(_extra)
+  foreach (_key IN ITEMS STDOUT FILE FILE_REGEX)
+    if (DEFINED _ok_${_key})
+      list(APPEND _extra "-D${_key}=${_ok_${_key}}")
+    endif ()
+  endforeach ()
   add_test(NAME vtkshade.${name} COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshade>"
     "-DARGS=${_args}" -DEXPECT=ok "-DPNG=${_dir}/${png}" -DSIZE=${size}
-    "-DCHECKER=$<TARGET_FILE:vtkshade-checkpng>" ${_stdout} -P "${_run}")
+    "-DCHECKER=$<TARGET_FILE:vtkshade-checkpng>" ${_extra} -P "${_run}")
   set_tests_properties(vtkshade.${name} PROPERTIES LABELS "cli" TIMEOUT 300
     FIXTURES_REQUIRED vtkshade_inputs)
 endfunction ()
@@ -79,6 +82,14 @@ vtkshade_ok(Bunny.ShadowsAO bunny_shadows_ao.png 320x240 STDOUT "shadows; AO 8 r
   ARGS "${_bunny}" -o "${_dir}/bunny_shadows_ao.png" --size 320x240 --shadows --ao 8)
 vtkshade_ok(Bunny.ShadowsAO.CPU bunny_shadows_ao_cpu.png 320x240 STDOUT "shadows; AO 8 rays.*\\(cpu"
   ARGS "${_bunny}" -o "${_dir}/bunny_shadows_ao_cpu.png" --size 320x240 --shadows --ao 8 --cpu)
+# --write-irradiance: the mesh with vtkLightVisibility's arrays (default rig: 3 lights; AO 8).
+string(CONCAT _arrays "<PolyData>.*Name=\"LightVisibility\" NumberOfComponents=\"3\""
+  ".*Name=\"Irradiance\".*Name=\"AmbientOcclusion\"")
+vtkshade_ok(Bunny.Irradiance bunny_irradiance.png 160x120
+  STDOUT "irradiance: 3 lights, AO 8 rays, [0-9]+ rays in [0-9.]+ s.*wrote .*bunny_irradiance.vtp"
+  FILE "${_dir}/bunny_irradiance.vtp" FILE_REGEX "${_arrays}"
+  ARGS "${_bunny}" -o "${_dir}/bunny_irradiance.png" --size 160x120 --cpu --shadows --ao 8
+  --write-irradiance "${_dir}/bunny_irradiance.vtp")
 vtkshade_ok(Bunny.Progress bunny_progress.png 160x120 STDOUT "normals: 100%"
   ARGS "${_bunny}" -o "${_dir}/bunny_progress.png" --size 160x120 --progress)
 vtkshade_ok(Bunny.NoDisplay bunny_nodisplay.png 160x120 STDOUT "no X display.*\\(cpu"
@@ -112,6 +123,9 @@ vtkshade_fail(Directory STDERR "directory" ARGS "${_dir}" -o "${_dir}/x.png")
 vtkshade_fail(NoExtent STDERR "no extent" ARGS "${_dir}/flat.obj" -o "${_dir}/x.png")
 vtkshade_fail(UnwritableOutput STDERR "cannot write"
   ARGS "${_bunny}" -o "${_dir}/no/such/folder/x.png" --size 64x48 --cpu)
+vtkshade_fail(UnwritableIrradiance STDERR "cannot write '.*/no/such/folder/x.vtp'"
+  ARGS "${_bunny}" -o "${_dir}/x.png" --size 64x48 --cpu
+  --write-irradiance "${_dir}/no/such/folder/x.vtp")
 
 # Nonsense options.
 vtkshade_fail(UnknownFlag STDERR "unknown option '--bogus'" ARGS "${_bunny}" -o x.png --bogus)
@@ -132,3 +146,5 @@ vtkshade_fail(BadSpecular STDERR "--specular" ARGS "${_bunny}" -o x.png --specul
 vtkshade_fail(BadAO STDERR "--ao" ARGS "${_bunny}" -o x.png --ao -1)
 vtkshade_fail(BadCamera STDERR "--camera" ARGS "${_bunny}" -o x.png --camera 1,2,0)
 vtkshade_fail(MissingValue STDERR "needs a value" ARGS "${_bunny}" -o x.png --size)
+vtkshade_fail(IrradianceNoValue STDERR "--write-irradiance needs a value"
+  ARGS "${_bunny}" -o x.png --write-irradiance)

@@ -3,10 +3,12 @@
 // --cpu, or without a display, with the CPU reference renderer).
 //
 // The steps, one file each: the command line (vtkshadeArguments), reading the mesh
-// (vtkshadeLoad), the normals and the scene (vtkshadeScene), rendering and output
-// (vtkshadeOutput); errors are Failures (vtkshadeErrors), printed here as one line.
+// (vtkshadeLoad), the normals and the scene (vtkshadeScene), --write-irradiance
+// (vtkshadeIrradiance), rendering and output (vtkshadeOutput); errors are Failures
+// (vtkshadeErrors), printed here as one line.
 #include "vtkshadeArguments.h"
 #include "vtkshadeErrors.h"
+#include "vtkshadeIrradiance.h"
 #include "vtkshadeLoad.h"
 #include "vtkshadeOutput.h"
 #include "vtkshadeScene.h"
@@ -43,6 +45,10 @@ int Run(int argc, char* argv[], vtkshade::CapturingOutputWindow* log)
   timings.Normals = Seconds(start);
 
   const vtkshade::Scene scene = vtkshade::BuildScene(mesh, o);
+  if (!o.Irradiance.empty())
+  {
+    vtkshade::WriteIrradiance(scene, o, log);
+  }
   vtkshade::Output output(o, log);
   start = Clock::now();
   output.Render(scene.Renderer);

@@ -32,6 +32,9 @@ options:
   --specular ks,p          specular coefficient and power (default 0.3,40; any p >= 0)
   --shadows                shadows (Embree occlusion rays, at the shading frequency)
   --ao N                   ambient occlusion with N rays per shading point
+  --write-irradiance F.vtp also write the mesh with vtkLightVisibility's arrays (LightVisibility
+                           per light, Irradiance, AmbientOcclusion with --ao) at its points,
+                           under the same lights (vtkXMLPolyDataWriter)
   --size WxH               image size (default 800x600)
   --camera az,el,zoom      degrees of azimuth and elevation and a zoom factor, after the auto-fit
   --cpu                    render with the CPU reference renderer (automatic without a display)
@@ -162,6 +165,15 @@ void ParseAO(const std::string& option, const std::string& text, Options& o)
   o.AOSamples = ParseCount(text, option, 0, 4096);
 }
 
+void ParseIrradiance(const std::string& option, const std::string& v, Options& o)
+{
+  if (v.empty())
+  {
+    Usage("empty file name for " + option);
+  }
+  o.Irradiance = v;
+}
+
 void ParseSize(const std::string&, const std::string& v, Options& o)
 {
   const auto x = v.find('x');
@@ -193,8 +205,8 @@ struct ValueOption
 };
 const ValueOption kValueOptions[] = { { "--frequency", ParseFrequency },
   { "--weighting", ParseWeighting }, { "--light", ParseLight }, { "--ambient", ParseAmbient },
-  { "--specular", ParseSpecular }, { "--ao", ParseAO }, { "--size", ParseSize },
-  { "--camera", ParseCamera } };
+  { "--specular", ParseSpecular }, { "--ao", ParseAO }, { "--write-irradiance", ParseIrradiance },
+  { "--size", ParseSize }, { "--camera", ParseCamera } };
 
 // The options without a value: each sets one of the Options.
 struct FlagOption

@@ -24,7 +24,8 @@ struct Light
 struct Options
 {
   std::string Input;
-  std::string Output; // empty with --interactive and no -o
+  std::string Output;     // empty with --interactive and no -o
+  std::string Irradiance; // --write-irradiance OUT.vtp (empty: none)
   int Frequency = vtkBlinnPhongPass::FRAGMENT;
   int Weighting = vtkVertexNormals::AREA;
   std::vector<Light> Lights; // empty: the default rig (see vtkshadeScene.h)
