@@ -67,8 +67,11 @@ if (VTKSHADING_WRAP_PYTHON)
   add_test(NAME PythonExampleFalloffShadows
     COMMAND "${Python3_EXECUTABLE}" "${_ex}/falloff_shadows.py"
       "${_out}/py-falloff-shadows.png" "${_bl}/py-falloff-shadows.png")
+  add_test(NAME PythonExampleIrradianceMap
+    COMMAND "${Python3_EXECUTABLE}" "${_ex}/irradiance_map.py" "${VTKSHADING_DATA_DIR}/bunny.ply"
+      "${_out}/py-irradiance-map.png" "${_bl}/py-irradiance-map.png")
   set_tests_properties(PythonExampleFrequenciesBunny PythonExampleWeightingSphere
-    PythonExampleFalloffShadows PROPERTIES LABELS "python;rendering"
+    PythonExampleFalloffShadows PythonExampleIrradianceMap PROPERTIES LABELS "python;rendering"
     ENVIRONMENT "PYTHONPATH=${VTKSHADING_PYTHONPATH}:${_ex}")
 endif ()
 
