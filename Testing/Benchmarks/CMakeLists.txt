@@ -15,6 +15,16 @@ target_link_libraries(vtkshading-bench-rays PRIVATE vtkShading::Shading vtkShadi
 add_test(NAME BenchShadowRaysSmoke COMMAND vtkshading-bench-rays --quick)
 set_tests_properties(BenchShadowRaysSmoke PROPERTIES LABELS "bench")
 
+# Rays per second of vtkLightVisibility (1 light, 4 lights, AO 16 on ~1 M receiver points)
+# against raw Embree rtcOccluded1M on the same rays (reconstructed through the ray service, which
+# the benchmark includes from the rendering core), linked like vtkshading-bench-rays.
+add_executable(vtkshading-bench-visibility BenchLightVisibility.cxx)
+target_link_libraries(vtkshading-bench-visibility PRIVATE vtkShading::Shading
+  vtkShadingRenderingCore vtkshading_testcommon
+  embree VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY)
+add_test(NAME BenchLightVisibilitySmoke COMMAND vtkshading-bench-visibility --quick)
+set_tests_properties(BenchLightVisibilitySmoke PROPERTIES LABELS "bench")
+
 # Frame time of vtkBlinnPhongPass against stock VTK shading (renders: run under `xvfb-run -a`).
 # Built with the rendering tests, linked like them (not InteractionStyle, see
 # Testing/Rendering/CMakeLists.txt). option() here as Testing/ adds this directory first.
