@@ -35,7 +35,9 @@ endforeach ()
 set(_vtkshading_unit_tests
   TestVertexNormals
   TestVertexNormalsHardCases
-  TestShadingReferenceRenderer)
+  TestShadingReferenceRenderer
+  TestLightVisibility
+  TestLightVisibilityHardCases)
 foreach (_test IN LISTS _vtkshading_unit_tests)
   add_executable(${_test} Cxx/${_test}.cxx)
   target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkshading_testcommon
