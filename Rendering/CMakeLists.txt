@@ -54,6 +54,7 @@ vtk_module_add_module(vtkShading::Rendering
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
+    vtkShadingSettingChecks.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
     vtkBlinnPhongMapperAccess.h

@@ -16,6 +16,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkShadingSettingChecks.h"
 
 #include <cmath>
 #include <string>
@@ -129,46 +130,23 @@ const char* vtkBlinnPhongPass::GetFalloffAsString()
 //------------------------------------------------------------------------------
 void vtkBlinnPhongPass::SetMinimumDistance(double d)
 {
-  if (!std::isfinite(d) || !(d > 0.0))
-  {
-    vtkErrorMacro("MinimumDistance must be positive and finite, got " << d << ".");
-    return;
-  }
-  if (d != this->MinimumDistance)
-  {
-    this->MinimumDistance = d;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(
+    this, vtkShadingSettings::ValidPositive(this, "MinimumDistance", d), this->MinimumDistance, d);
 }
 
 //------------------------------------------------------------------------------
 void vtkBlinnPhongPass::SetAmbientOcclusionSamples(int n)
 {
-  if (n < 0)
-  {
-    vtkErrorMacro("AmbientOcclusionSamples must be >= 0, got " << n << ".");
-    return;
-  }
-  if (n != this->AmbientOcclusionSamples)
-  {
-    this->AmbientOcclusionSamples = n;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this, vtkShadingSettings::ValidCount(this, "AmbientOcclusionSamples", n),
+    this->AmbientOcclusionSamples, n);
 }
 
 //------------------------------------------------------------------------------
 void vtkBlinnPhongPass::SetAmbientOcclusionDistance(double d)
 {
-  if (!std::isfinite(d))
-  {
-    vtkErrorMacro("AmbientOcclusionDistance must be finite, got " << d << ".");
-    return;
-  }
-  if (d != this->AmbientOcclusionDistance)
-  {
-    this->AmbientOcclusionDistance = d;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this,
+    vtkShadingSettings::ValidFinite(this, "AmbientOcclusionDistance", d),
+    this->AmbientOcclusionDistance, d);
 }
 
 //------------------------------------------------------------------------------

@@ -19,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkShadingSettingChecks.h"
 #include "vtkVertexNormals.h"
 
 #include <algorithm>
@@ -36,11 +37,6 @@
 vtkStandardNewMacro(vtkLightVisibility);
 
 using vtkShadingCore::ShadePoint;
-
-struct vtkLightVisibility::Internals
-{
-  vtkNew<vtkLightCollection> Lights;
-};
 
 namespace
 {
@@ -250,6 +246,22 @@ ShadingPoints AtCells(vtkPolyData* receivers, const vtkShadingCore::RayService& 
   return sp;
 }
 
+// A poly data's points and triangles (no normals: the ray service needs none for occluders).
+vtkShadingCore::ReferenceMesh MeshOf(vtkPolyData* pd)
+{
+  vtkShadingCore::ReferenceMesh mesh;
+  mesh.Points.resize(static_cast<size_t>(pd->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    mesh.Points[i] = glm::dvec3(p[0], p[1], p[2]);
+  }
+  mesh.Normals.assign(mesh.Points.size(), glm::dvec3(0.0));
+  vtkShadingScene::Triangulate(pd, mesh.Triangles);
+  return mesh;
+}
+
 // Stage 3: the output arrays.
 struct Arrays
 {
@@ -344,6 +356,35 @@ vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdT
 }
 }
 
+// What the filter keeps between executions: its lights, and the ray service's scene with the
+// shading points, valid while the geometry it was built from is unchanged.
+struct vtkLightVisibility::Internals
+{
+  vtkNew<vtkLightCollection> Lights;
+  struct Geometry
+  {
+    vtkPolyData* Receivers = nullptr;
+    vtkMTimeType ReceiversTime = 0;
+    vtkPolyData* Occluders = nullptr;
+    vtkMTimeType OccludersTime = 0;
+    int Association = -1;
+    bool operator==(const Geometry& o) const
+    {
+      return this->Receivers == o.Receivers && this->ReceiversTime == o.ReceiversTime &&
+        this->Occluders == o.Occluders && this->OccludersTime == o.OccludersTime &&
+        this->Association == o.Association;
+    }
+  };
+  Geometry Built;
+  std::unique_ptr<vtkShadingCore::RayService> Rays;
+  ShadingPoints Points;
+  vtkIdType BVHBuilds = 0;
+
+  std::vector<FilterLight> ReadLights(std::vector<vtkShadingCore::BlinnPhongLight>& sceneLights);
+  bool UpdateGeometry(vtkPolyData* receivers, vtkPolyData* occluders, int association,
+    const vtkShadingCore::ReferenceScene& lighting, vtkObject* owner);
+};
+
 //------------------------------------------------------------------------------
 vtkLightVisibility::vtkLightVisibility()
   : Internal(new Internals)
@@ -397,46 +438,23 @@ vtkLightCollection* vtkLightVisibility::GetLights()
 //------------------------------------------------------------------------------
 void vtkLightVisibility::SetAmbientOcclusionSamples(int n)
 {
-  if (n < 0)
-  {
-    vtkErrorMacro("AmbientOcclusionSamples must be >= 0, got " << n << ".");
-    return;
-  }
-  if (n != this->AmbientOcclusionSamples)
-  {
-    this->AmbientOcclusionSamples = n;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this, vtkShadingSettings::ValidCount(this, "AmbientOcclusionSamples", n),
+    this->AmbientOcclusionSamples, n);
 }
 
 //------------------------------------------------------------------------------
 void vtkLightVisibility::SetAmbientOcclusionDistance(double d)
 {
-  if (!std::isfinite(d))
-  {
-    vtkErrorMacro("AmbientOcclusionDistance must be finite, got " << d << ".");
-    return;
-  }
-  if (d != this->AmbientOcclusionDistance)
-  {
-    this->AmbientOcclusionDistance = d;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this,
+    vtkShadingSettings::ValidFinite(this, "AmbientOcclusionDistance", d),
+    this->AmbientOcclusionDistance, d);
 }
 
 //------------------------------------------------------------------------------
 void vtkLightVisibility::SetMinimumDistance(double d)
 {
-  if (!std::isfinite(d) || !(d > 0.0))
-  {
-    vtkErrorMacro("MinimumDistance must be positive and finite, got " << d << ".");
-    return;
-  }
-  if (d != this->MinimumDistance)
-  {
-    this->MinimumDistance = d;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(
+    this, vtkShadingSettings::ValidPositive(this, "MinimumDistance", d), this->MinimumDistance, d);
 }
 
 //------------------------------------------------------------------------------
@@ -464,6 +482,87 @@ int vtkLightVisibility::FillInputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+// Stage 1: the lights that are on (intensity only, full shadows), one component each.
+std::vector<FilterLight> vtkLightVisibility::Internals::ReadLights(
+  std::vector<vtkShadingCore::BlinnPhongLight>& sceneLights)
+{
+  std::vector<FilterLight> lights;
+  vtkCollectionSimpleIterator it;
+  this->Lights->InitTraversal(it);
+  while (vtkLight* light = this->Lights->GetNextLight(it))
+  {
+    FilterLight fl;
+    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0;
+    if (fl.On)
+    {
+      const double* p = light->GetTransformedPosition();
+      const double* f = light->GetTransformedFocalPoint();
+      vtkShadingCore::BlinnPhongLight l =
+        vtkShadingScene::LightAt(light, glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]),
+          vtkShadingCore::Falloff::InverseSquare)
+          .Light;
+      l.ShadowAttenuation = 1.0; // a blocked ray blocks all of the light
+      fl.Slot = static_cast<int>(sceneLights.size());
+      fl.Intensity = light->GetIntensity();
+      sceneLights.push_back(l);
+    }
+    lights.push_back(fl);
+  }
+  return lights;
+}
+
+//------------------------------------------------------------------------------
+// Stage 2: the ray service's scene (receivers first, then the occluders) and the shading points;
+// kept while the receivers, the occluders and the association are unchanged.
+bool vtkLightVisibility::Internals::UpdateGeometry(vtkPolyData* receivers, vtkPolyData* occluders,
+  int association, const vtkShadingCore::ReferenceScene& lighting, vtkObject* owner)
+{
+  const Geometry key{ receivers, receivers->GetMTime(), occluders,
+    occluders ? occluders->GetMTime() : 0, association };
+  if (this->Rays && key == this->Built)
+  {
+    this->Rays->SetLighting(lighting);
+    return true;
+  }
+  this->Rays.reset();
+  vtkShadingCore::ReferenceScene scene = lighting;
+  vtkShadingCore::ReferenceMesh receiverMesh = MeshOf(receivers);
+  if (association == POINTS)
+  {
+    this->Points = AtPoints(receivers, receiverMesh);
+  }
+  scene.Meshes.push_back(std::move(receiverMesh));
+  if (occluders && occluders->GetNumberOfPoints() > 0)
+  {
+    scene.Meshes.push_back(MeshOf(occluders));
+  }
+  auto rays = std::make_unique<vtkShadingCore::RayService>();
+  rays->SetErrorHandler(
+    [owner](const std::string& message) { vtkErrorWithObjectMacro(owner, << message); });
+  if (!rays->SetScene(scene))
+  {
+    vtkErrorWithObjectMacro(owner, "The ray-traced scene could not be built.");
+    return false;
+  }
+  if (association == POINTS)
+  {
+    for (size_t i = 0; i < this->Points.Points.size(); ++i)
+    {
+      this->Points.Points[i] =
+        rays->VertexShadePoint(0, static_cast<uint32_t>(i), false, glm::dvec3(0.0));
+    }
+  }
+  else
+  {
+    this->Points = AtCells(receivers, *rays);
+  }
+  this->Rays = std::move(rays);
+  this->Built = key;
+  ++this->BVHBuilds;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkLightVisibility::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -486,99 +585,30 @@ int vtkLightVisibility::RequestData(
     vtkErrorMacro("The receivers have no polygons or strips: nothing to evaluate.");
     return 1;
   }
-
-  // Stage 1: the lights that are on (intensity only), one component each.
-  vtkShadingCore::ReferenceScene scene;
-  std::vector<FilterLight> lights;
-  vtkCollectionSimpleIterator it;
-  this->Internal->Lights->InitTraversal(it);
-  while (vtkLight* light = this->Internal->Lights->GetNextLight(it))
-  {
-    FilterLight fl;
-    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0;
-    if (fl.On)
-    {
-      const double* p = light->GetTransformedPosition();
-      const double* f = light->GetTransformedFocalPoint();
-      vtkShadingCore::BlinnPhongLight l =
-        vtkShadingScene::LightAt(light, glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]),
-          vtkShadingCore::Falloff::InverseSquare)
-          .Light;
-      l.ShadowAttenuation = 1.0; // a blocked ray blocks all of the light
-      fl.Slot = static_cast<int>(scene.Lights.size());
-      fl.Intensity = light->GetIntensity();
-      scene.Lights.push_back(l);
-    }
-    lights.push_back(fl);
-  }
+  Internals& in = *this->Internal;
+  vtkShadingCore::ReferenceScene lighting;
+  const std::vector<FilterLight> lights = in.ReadLights(lighting.Lights);
   if (lights.empty() && this->AmbientOcclusionSamples == 0)
   {
     vtkErrorMacro("No lights and no ambient occlusion: nothing to compute (AddLight or"
                   " SetAmbientOcclusionSamples).");
     return 1;
   }
+  lighting.Shadows = !lighting.Lights.empty();
+  lighting.Terms.Ambient = this->AmbientOcclusionSamples > 0;
+  lighting.AOSamples = this->AmbientOcclusionSamples;
+  lighting.AODistance = this->AmbientOcclusionDistance;
+  lighting.MinDistance = this->MinimumDistance;
   this->UpdateProgress(0.05);
-
-  // Stage 2: the ray service's scene (receivers first, then the occluders).
-  vtkShadingCore::ReferenceMesh receiverMesh;
-  receiverMesh.Points.resize(static_cast<size_t>(receivers->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < receivers->GetNumberOfPoints(); ++i)
+  if (!in.UpdateGeometry(receivers, occluders, this->Association, lighting, this))
   {
-    double p[3];
-    receivers->GetPoint(i, p);
-    receiverMesh.Points[i] = glm::dvec3(p[0], p[1], p[2]);
-  }
-  vtkShadingScene::Triangulate(receivers, receiverMesh.Triangles);
-  ShadingPoints points;
-  if (this->Association == POINTS)
-  {
-    points = AtPoints(receivers, receiverMesh);
-  }
-  else
-  {
-    receiverMesh.Normals.assign(receiverMesh.Points.size(), glm::dvec3(0.0));
-  }
-  scene.Meshes.push_back(std::move(receiverMesh));
-  if (occluders && occluders->GetNumberOfPoints() > 0)
-  {
-    vtkShadingCore::ReferenceMesh occluderMesh;
-    for (vtkIdType i = 0; i < occluders->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      occluders->GetPoint(i, p);
-      occluderMesh.Points.emplace_back(p[0], p[1], p[2]);
-    }
-    occluderMesh.Normals.assign(occluderMesh.Points.size(), glm::dvec3(0.0));
-    vtkShadingScene::Triangulate(occluders, occluderMesh.Triangles);
-    scene.Meshes.push_back(std::move(occluderMesh));
-  }
-  scene.Shadows = !scene.Lights.empty();
-  scene.Terms.Ambient = this->AmbientOcclusionSamples > 0;
-  scene.AOSamples = this->AmbientOcclusionSamples;
-  scene.AODistance = this->AmbientOcclusionDistance;
-  scene.MinDistance = this->MinimumDistance;
-  vtkShadingCore::RayService rays;
-  rays.SetErrorHandler([this](const std::string& message) { vtkErrorMacro(<< message); });
-  if (!rays.SetScene(scene))
-  {
-    vtkErrorMacro("The ray-traced scene could not be built.");
     return 1;
   }
-  if (this->Association == POINTS)
-  {
-    for (size_t i = 0; i < points.Points.size(); ++i)
-    {
-      points.Points[i] = rays.VertexShadePoint(0, static_cast<uint32_t>(i), false, glm::dvec3(0.0));
-    }
-  }
-  else
-  {
-    points = AtCells(receivers, rays);
-  }
+  this->NumberOfBVHBuilds = in.BVHBuilds;
   this->UpdateProgress(0.2);
 
   // Stage 3: the visibility of every shading point, and the arrays.
-  const vtkIdType n = static_cast<vtkIdType>(points.Points.size());
+  const vtkIdType n = static_cast<vtkIdType>(in.Points.Points.size());
   Arrays out;
   out.Visibility =
     NewArray("LightVisibility", std::max<int>(1, static_cast<int>(lights.size())), n);
@@ -587,11 +617,11 @@ int vtkLightVisibility::RequestData(
   {
     out.AO = NewArray("AmbientOcclusion", 1, n);
   }
-  Evaluate evaluate{ rays, lights, points, this->MinimumDistance, this->AmbientOcclusionSamples > 0,
-    out, {}, {} };
+  Evaluate evaluate{ *in.Rays, lights, in.Points, this->MinimumDistance,
+    this->AmbientOcclusionSamples > 0, out, {}, {} };
   vtkSMPTools::For(0, n, 1024, evaluate);
   this->NumberOfRaysLastExecute = evaluate.Counts.Total();
-  this->NumberOfInvalidPointsLastExecute = points.Invalid;
+  this->NumberOfInvalidPointsLastExecute = in.Points.Invalid;
 
   vtkDataSetAttributes* attributes = this->Association == POINTS
     ? static_cast<vtkDataSetAttributes*>(output->GetPointData())

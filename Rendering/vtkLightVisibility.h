@@ -105,6 +105,13 @@ public:
   vtkGetMacro(NumberOfInvalidPointsLastExecute, vtkIdType);
   ///@}
 
+  /**
+   * Embree scene builds since this filter was created. The scene (and the shading points) is
+   * kept while the receivers, the occluders (their MTimes) and the association are unchanged: a
+   * change of lights or AO settings alone re-traces without rebuilding it.
+   */
+  vtkGetMacro(NumberOfBVHBuilds, vtkIdType);
+
   /// The MTime includes the lights'.
   vtkMTimeType GetMTime() override;
 
@@ -125,6 +132,7 @@ protected:
   double MinimumDistance = 1e-6;
   vtkIdType NumberOfRaysLastExecute = 0;
   vtkIdType NumberOfInvalidPointsLastExecute = 0;
+  vtkIdType NumberOfBVHBuilds = 0;
 
 private:
   vtkLightVisibility(const vtkLightVisibility&) = delete;

@@ -23,6 +23,7 @@
 #include "vtkRenderer.h"
 #include "vtkShadingReference.h"
 #include "vtkShadingSceneReader.h"
+#include "vtkShadingSettingChecks.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
@@ -47,33 +48,16 @@ vtkShadingReferenceRenderer::~vtkShadingReferenceRenderer() = default;
 //------------------------------------------------------------------------------
 void vtkShadingReferenceRenderer::SetAmbientOcclusionSamples(int n)
 {
-  if (n < 0)
-  {
-    vtkErrorMacro(<< "SetAmbientOcclusionSamples: " << n << " is negative; keeping "
-                  << this->AmbientOcclusionSamples << ".");
-    return;
-  }
-  if (n != this->AmbientOcclusionSamples)
-  {
-    this->AmbientOcclusionSamples = n;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this, vtkShadingSettings::ValidCount(this, "AmbientOcclusionSamples", n),
+    this->AmbientOcclusionSamples, n);
 }
 
 //------------------------------------------------------------------------------
 void vtkShadingReferenceRenderer::SetAmbientOcclusionDistance(double d)
 {
-  if (!std::isfinite(d))
-  {
-    vtkErrorMacro(<< "SetAmbientOcclusionDistance: " << d << " is not finite; keeping "
-                  << this->AmbientOcclusionDistance << ".");
-    return;
-  }
-  if (d != this->AmbientOcclusionDistance)
-  {
-    this->AmbientOcclusionDistance = d;
-    this->Modified();
-  }
+  vtkShadingSettings::Set(this,
+    vtkShadingSettings::ValidFinite(this, "AmbientOcclusionDistance", d),
+    this->AmbientOcclusionDistance, d);
 }
 
 //------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -173,4 +174,76 @@ TEST(LightVisibilityHardCases, HugeCoordinatesGiveFiniteValues)
   }
   // Facing the light head on, unoccluded: irradiance I cos 0 = 1 everywhere.
   EXPECT_EQ(Zeros(pd, "LightVisibility"), 0);
+}
+
+TEST(LightVisibilityHardCases, KeepsItsSceneWhileTheGeometryIsUnchanged)
+{
+  double n[3];
+  vtkSmartPointer<vtkPolyData> plane = TiltedPlane(0.0, n);
+  vtkNew<vtkPlaneSource> blockerSource; // a square above the middle of the plane
+  blockerSource->SetCenter(0.0, 0.0, 0.0);
+  blockerSource->SetNormal(n);
+  vtkNew<vtkTransform> lift;
+  lift->Translate(0.5 * n[0], 0.5 * n[1], 0.5 * n[2]);
+  vtkNew<vtkTransformPolyDataFilter> blocker;
+  blocker->SetInputConnection(blockerSource->GetOutputPort());
+  blocker->SetTransform(lift);
+  blocker->Update();
+
+  vtkNew<vtkLight> sun;
+  sun->SetPositional(false);
+  sun->SetFocalPoint(0.0, 0.0, 0.0);
+  sun->SetPosition(n);
+  vtkNew<vtkLightVisibility> f;
+  f->SetInputData(plane);
+  f->SetOccluderData(blocker->GetOutput());
+  f->AddLight(sun);
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 1);
+
+  // A light change re-traces on the same scene, and gives what a fresh filter gives.
+  sun->SetPosition(n[0] + 0.3, n[1], n[2]);
+  sun->SetIntensity(2.0);
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 1);
+  vtkNew<vtkLightVisibility> fresh;
+  fresh->SetInputData(plane);
+  fresh->SetOccluderData(blocker->GetOutput());
+  fresh->AddLight(sun);
+  fresh->Update();
+  for (const char* name : { "LightVisibility", "Irradiance" })
+  {
+    vtkFloatArray* a = vtkFloatArray::SafeDownCast(f->GetOutput()->GetPointData()->GetArray(name));
+    vtkFloatArray* b =
+      vtkFloatArray::SafeDownCast(fresh->GetOutput()->GetPointData()->GetArray(name));
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(b, nullptr);
+    ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+    vtkIdType differ = 0;
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    {
+      differ += a->GetValue(i) != b->GetValue(i) ? 1 : 0;
+    }
+    EXPECT_EQ(differ, 0) << name;
+  }
+  EXPECT_GT(Zeros(f->GetOutput()->GetPointData(), "LightVisibility"), 0); // the blocker shadows
+
+  // AO settings alone: no rebuild either. Moving the occluders, changing the receivers or the
+  // association: one rebuild each.
+  f->SetAmbientOcclusionSamples(4);
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 1);
+  lift->Translate(0.0, 0.0, 0.1);
+  blocker->Update();
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 2);
+  plane->GetPoints()->SetPoint(0, -1.0, -1.0, 0.01);
+  plane->GetPoints()->Modified();
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 3);
+  f->SetAssociationToCells();
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 4);
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfBVHBuilds(), 4);
 }
