@@ -9,19 +9,21 @@
  * 4 positional lights (cone angle 180), and ambient occlusion with 16 rays and no light.
  *
  * For each configuration (medians of repeated runs, round-robin):
- *   - filter: the wall time of vtkLightVisibility::Update() after Modified(), everything included
- *     (copying the points, BVH build, shading points, rays, arrays), per million receiver points,
- *     and its rays (GetNumberOfRaysLastExecute()) per second;
+ *   - cold: the wall time of vtkLightVisibility::Update() after the receivers changed, everything
+ *     included (copying the points, BVH build, shading points, rays, arrays);
+ *   - filter: Update() re-executed on the same geometry (the filter keeps its scene: rays and
+ *     arrays), per million receiver points, and its rays (GetNumberOfRaysLastExecute()) per second;
  *   - stage: vtkShadingCore::RayService::ComputeVisibility over the same shading points in blocks
  *     of 256 (the filter's stage 3 without the arrays), on a service built once;
  *   - raw rtcOccluded1M: the same rays in chunks of M, in vtkSMPTools::For, on a plain Embree
  *     scene of the same re-centred float vertices;
  * and, for context, the BVH build of the same triangles (RayService::SetScene, which the filter
- * runs on every Update). The rays are reconstructed as the filter builds them, through the same ray
- * service: SetScene of the same triangles with the same lights, RayService::VertexShadePoint per
- * point, then RayService::OcclusionRays (stored as RTCRay arrays, untimed). The program exits with
- * status 1 unless the filter, the stage and the reconstruction trace exactly as many rays and the
- * raw trace agrees with the filter's LightVisibility and AmbientOcclusion on all but 0.1 % of them.
+ * runs when its geometry changes). The rays are reconstructed as the filter builds them, through
+ * the same ray service: SetScene of the same triangles with the same lights,
+ * RayService::VertexShadePoint per point, then RayService::OcclusionRays (stored as RTCRay arrays,
+ * untimed). The program exits with status 1 unless the filter, the stage and the reconstruction
+ * trace exactly as many rays and the raw trace agrees with the filter's LightVisibility and
+ * AmbientOcclusion on all but 0.1 % of them.
  *
  * Usage: vtkshading-bench-visibility [--quick] [--reps N] [--chunk M] [--threads N]
  */
@@ -229,7 +231,7 @@ struct Config
   std::vector<uint32_t> RayPoint;
   std::vector<int32_t> RaySlot;
   long long ServiceRays = 0;
-  std::vector<double> FilterMs, StageMs, RawMs;
+  std::vector<double> FilterMs, ColdMs, StageMs, RawMs;
   std::vector<unsigned char> Occluded; // of the last raw trace
 };
 
@@ -415,15 +417,16 @@ void SetUp(Config& c, vtkPolyData* receivers, const std::vector<vtkSmartPointer<
 // The table (medians) and the checks: false when a check fails.
 bool Report(std::vector<Config>& configs, vtkIdType np)
 {
-  std::printf("filter: Update() wall time, BVH build included; stage: "
+  std::printf("cold: Update() after the receivers changed (BVH build included); filter: Update()"
+              " re-executed on the same geometry (the scene is kept); stage: "
               "RayService::ComputeVisibility alone; filt/raw, stage/raw: Mrays/s over raw's\n");
-  std::printf("| %-16s | %9s | %9s | %10s | %11s | %10s | %11s | %8s | %10s |\n", "configuration",
-    "rays", "filter ms", "ms / M pts", "filter Mr/s", "stage Mr/s", "raw 1M Mr/s", "filt/raw",
-    "stage/raw");
-  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(18, '-').c_str(),
-    std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(12, '-').c_str(),
-    std::string(13, '-').c_str(), std::string(12, '-').c_str(), std::string(13, '-').c_str(),
-    std::string(10, '-').c_str(), std::string(12, '-').c_str());
+  std::printf("| %-16s | %9s | %9s | %9s | %10s | %11s | %10s | %11s | %8s | %10s |\n",
+    "configuration", "rays", "cold ms", "filter ms", "ms / M pts", "filter Mr/s", "stage Mr/s",
+    "raw 1M Mr/s", "filt/raw", "stage/raw");
+  std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(18, '-').c_str(),
+    std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(11, '-').c_str(),
+    std::string(12, '-').c_str(), std::string(13, '-').c_str(), std::string(12, '-').c_str(),
+    std::string(13, '-').c_str(), std::string(10, '-').c_str(), std::string(12, '-').c_str());
   bool ok = true;
   std::string notes;
   auto mrays = [](long long n, double ms) { return ms > 0.0 ? n / (ms * 1e3) : 0.0; };
@@ -435,9 +438,10 @@ bool Report(std::vector<Config>& configs, vtkIdType np)
     const double rawRate = mrays(nRays, Median(c.RawMs));
     const double stageRate = mrays(c.ServiceRays, stageMs);
     std::printf(
-      "| %-16s | %9lld | %9.1f | %10.1f | %11.2f | %10.2f | %11.2f | %7.1f%% | %9.1f%% |\n",
-      c.Name.c_str(), filterRays, filterMs, filterMs * 1e6 / np, mrays(filterRays, filterMs),
-      stageRate, rawRate, rawRate > 0.0 ? 100.0 * mrays(filterRays, filterMs) / rawRate : 0.0,
+      "| %-16s | %9lld | %9.1f | %9.1f | %10.1f | %11.2f | %10.2f | %11.2f | %7.1f%% | %9.1f%% |\n",
+      c.Name.c_str(), filterRays, Median(c.ColdMs), filterMs, filterMs * 1e6 / np,
+      mrays(filterRays, filterMs), stageRate, rawRate,
+      rawRate > 0.0 ? 100.0 * mrays(filterRays, filterMs) / rawRate : 0.0,
       rawRate > 0.0 ? 100.0 * stageRate / rawRate : 0.0);
     if (filterRays != nRays || c.ServiceRays != nRays)
     {
@@ -507,13 +511,16 @@ int main(int argc, char* argv[])
     }
     for (Config& c : configs)
     {
-      c.Filter->Modified();
+      receivers->Modified(); // new geometry: the filter rebuilds its scene
+      const double coldMs = TimeMs([&] { c.Filter->Update(); });
+      c.Filter->Modified(); // re-executed on the same geometry: the scene is kept
       const double filterMs = TimeMs([&] { c.Filter->Update(); });
       const double stageMs = RunStage(c, c.ServiceRays);
       const double rawMs = RunRaw(raw, c, args.Chunk);
       if (r > 0)
       {
         c.FilterMs.push_back(filterMs);
+        c.ColdMs.push_back(coldMs);
         c.StageMs.push_back(stageMs);
         c.RawMs.push_back(rawMs);
       }
@@ -524,8 +531,8 @@ int main(int argc, char* argv[])
 
   std::printf(
     "\nreceivers: %lld points, %lld triangles (bunny Loop x%d on a %d x %d plane), "
-    "self-occluding; BVH build (RayService::SetScene of these triangles, as the filter does on "
-    "each Update; median) %.1f ms\n",
+    "self-occluding; BVH build (RayService::SetScene of these triangles, as the filter does when "
+    "the geometry changes; median) %.1f ms\n",
     static_cast<long long>(np), static_cast<long long>(receivers->GetNumberOfPolys()), levels, res,
     res, Median(builds));
   std::printf("rays for raw Embree: reconstructed through vtkShadingCore::RayService (SetScene of "
