@@ -28,6 +28,7 @@
  * Usage: vtkshading-bench-visibility [--quick] [--reps N] [--chunk M] [--threads N]
  */
 #include "vtkLightVisibility.h"
+#include "vtkShadingBenchEmbree.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingTiming.h"
 #include "vtkVertexNormals.h"
@@ -180,40 +181,6 @@ vtkShadingCore::ReferenceScene FilterScene(
   scene.Terms.Ambient = aoSamples > 0;
   scene.AOSamples = aoSamples;
   return scene;
-}
-
-// A plain Embree scene of the same re-centred float vertices, at the ray service's build quality.
-RTCScene BuildRawScene(RTCDevice device, const vtkShadingCore::ReferenceMesh& m, glm::dvec3 center)
-{
-  RTCScene rtc = rtcNewScene(device);
-  rtcSetSceneBuildQuality(rtc, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  // Two spare vertices: the 16 bytes Embree may read past the last one.
-  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-    geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.Points.size() + 2));
-  for (size_t i = 0; i < m.Points.size(); ++i)
-  {
-    const glm::dvec3 q = m.Points[i] - center;
-    for (int k = 0; k < 3; ++k)
-    {
-      v[3 * i + k] = static_cast<float>(q[k]);
-    }
-  }
-  std::fill(v + 3 * m.Points.size(), v + 3 * (m.Points.size() + 2), 0.0f);
-  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-    geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.Triangles.size()));
-  for (size_t t = 0; t < m.Triangles.size(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      idx[3 * t + k] = m.Triangles[t][k];
-    }
-  }
-  rtcCommitGeometry(geom);
-  rtcAttachGeometryByID(rtc, geom, 0);
-  rtcReleaseGeometry(geom);
-  rtcCommitScene(rtc);
-  return rtc;
 }
 
 // One configuration: its filter, its ray service and shading points (for the stage), and the
@@ -494,8 +461,8 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "Embree device creation failed\n");
     return 1;
   }
-  RTCScene raw =
-    BuildRawScene(device, configs[0].Service.GetScene().Meshes[0], configs[0].Service.GetCenter());
+  RTCScene raw = vtkShadingBench::BuildRawScene(
+    device, { configs[0].Service.GetScene().Meshes[0] }, configs[0].Service.GetCenter());
 
   // Round-robin: every variant of every configuration once per round, and a BVH build of the
   // same triangles (RayService::SetScene on a fresh service, as the filter does); round 0 warms

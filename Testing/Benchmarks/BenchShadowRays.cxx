@@ -28,6 +28,7 @@
  *
  * Usage: vtkshading-bench-rays [--quick] [--size N] [--reps N] [--chunk M] [--threads N]
  */
+#include "vtkShadingBenchEmbree.h"
 #include "vtkShadingFloat.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingTiming.h"
@@ -101,45 +102,6 @@ vtkShadingCore::ReferenceMesh ToMesh(vtkPolyData* pd, const glm::dvec3& diffuse)
   m.Material.Diffuse = diffuse;
   m.Material.Ambient = glm::dvec3(0.1);
   return m;
-}
-
-// A plain Embree scene of the same re-centred float vertices, at the renderer's build quality.
-RTCScene BuildRawScene(
-  RTCDevice device, const vtkShadingCore::ReferenceScene& scene, const glm::dvec3& center)
-{
-  RTCScene rtc = rtcNewScene(device);
-  rtcSetSceneBuildQuality(rtc, RTC_BUILD_QUALITY_HIGH);
-  unsigned id = 0;
-  for (const vtkShadingCore::ReferenceMesh& m : scene.Meshes)
-  {
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Two spare vertices: the 16 bytes Embree may read past the last one.
-    float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.Points.size() + 2));
-    for (size_t i = 0; i < m.Points.size(); ++i)
-    {
-      const glm::dvec3 q = m.Points[i] - center;
-      for (int k = 0; k < 3; ++k)
-      {
-        v[3 * i + k] = static_cast<float>(q[k]);
-      }
-    }
-    std::fill(v + 3 * m.Points.size(), v + 3 * (m.Points.size() + 2), 0.0f);
-    unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.Triangles.size()));
-    for (size_t t = 0; t < m.Triangles.size(); ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        idx[3 * t + k] = m.Triangles[t][k];
-      }
-    }
-    rtcCommitGeometry(geom);
-    rtcAttachGeometryByID(rtc, geom, id++);
-    rtcReleaseGeometry(geom);
-  }
-  rtcCommitScene(rtc);
-  return rtc;
 }
 
 struct RawResult
@@ -316,11 +278,12 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "Embree device creation failed\n");
     return 1;
   }
-  RTCScene raw = BuildRawScene(device, scene, center);
+  RTCScene raw = vtkShadingBench::BuildRawScene(device, scene.Meshes, center);
   std::vector<double> rawBuilds;
   for (int r = 0; r < (quick ? 2 : 5); ++r)
   {
-    rawBuilds.push_back(TimeMs([&] { rtcReleaseScene(BuildRawScene(device, scene, center)); }));
+    rawBuilds.push_back(TimeMs(
+      [&] { rtcReleaseScene(vtkShadingBench::BuildRawScene(device, scene.Meshes, center)); }));
   }
   const double rawBuildMs = Median(rawBuilds);
 
