@@ -7,7 +7,7 @@ import sys
 
 import vtkshading
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 import vtkshading_examples as ex
 
@@ -36,9 +36,4 @@ for column, frequency in enumerate(("Face", "Vertex", "Fragment")):
     camera.SetPosition(center[0], center[1], center[2] + 2.6 * size)
     renderer.ResetCameraClippingRange()
 window.Render()
-grab = vtkWindowToImageFilter()
-grab.SetInput(window)
-grab.ReadFrontBufferOff()
-ex.write_png(grab, sys.argv[2])
-print("wrote", sys.argv[2])
-sys.exit(ex.check_baseline(sys.argv[2], sys.argv[3]) if len(sys.argv) > 3 else 0)
+sys.exit(ex.save_and_check(window, sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None))

@@ -15,8 +15,7 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkLight,
-                                         vtkPolyDataMapper, vtkRenderer, vtkRenderWindow,
-                                         vtkWindowToImageFilter)
+                                         vtkPolyDataMapper, vtkRenderer, vtkRenderWindow)
 
 import vtkshading_examples as ex
 
@@ -120,9 +119,4 @@ add_view(window, (0.0, 0.0, 0.5, 1.0), "Irradiance", (0.0, 1.0),
 add_view(window, (0.5, 0.0, 1.0, 1.0), "AmbientOcclusion", (0.0, 1.0),
          ((0.0, 0, 0, 0), (1.0, 1, 1, 1)), "AO")
 window.Render()
-grab = vtkWindowToImageFilter()
-grab.SetInput(window)
-grab.ReadFrontBufferOff()
-ex.write_png(grab, sys.argv[2])
-print("wrote", sys.argv[2])
-sys.exit(ex.check_baseline(sys.argv[2], sys.argv[3]) if len(sys.argv) > 3 else 0)
+sys.exit(ex.save_and_check(window, sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None))

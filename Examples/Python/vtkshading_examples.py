@@ -6,7 +6,8 @@ import sys
 import time
 
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
+                                         vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
 
 import vtkshading
@@ -61,6 +62,17 @@ def add_view(window, viewport, port, colour, light_position, intensity, ambient,
     renderer.SetPass(shading)
     window.AddRenderer(renderer)
     return renderer
+
+
+def save_and_check(window, path, baseline=None):
+    """Writes the rendered window (back buffer) to `path` as PNG and, given a baseline, compares
+    it strictly (check_baseline). Returns an exit code: 0 without a baseline."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    write_png(grab, path)
+    print("wrote", path)
+    return check_baseline(path, baseline) if baseline else 0
 
 
 def write_png(image_algorithm, path):

@@ -10,7 +10,7 @@ import vtkshading
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource
-from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 import vtkshading_examples as ex
 
@@ -49,9 +49,4 @@ for column, weighting in enumerate(("Uniform", "Area", "Angle", "Max")):
     camera.SetPosition(0.4, 0.3, 4.2)
     renderer.ResetCameraClippingRange()
 window.Render()
-grab = vtkWindowToImageFilter()
-grab.SetInput(window)
-grab.ReadFrontBufferOff()
-ex.write_png(grab, sys.argv[1])
-print("wrote", sys.argv[1])
-sys.exit(ex.check_baseline(sys.argv[1], sys.argv[2]) if len(sys.argv) > 2 else 0)
+sys.exit(ex.save_and_check(window, sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None))

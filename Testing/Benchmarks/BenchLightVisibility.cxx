@@ -215,20 +215,7 @@ void Reconstruct(Config& c, vtkIdType np)
     c.Service.OcclusionRays(c.Points[i], pointRays, counts);
     for (const vtkShadingCore::OcclusionRay& o : pointRays)
     {
-      RTCRay ray;
-      ray.org_x = o.Origin[0];
-      ray.org_y = o.Origin[1];
-      ray.org_z = o.Origin[2];
-      ray.dir_x = o.Direction[0];
-      ray.dir_y = o.Direction[1];
-      ray.dir_z = o.Direction[2];
-      ray.tnear = 0.0f;
-      ray.tfar = o.TFar;
-      ray.time = 0.0f;
-      ray.mask = 0xFFFFFFFFu;
-      ray.id = 0;
-      ray.flags = 0;
-      c.Rays.push_back(ray);
+      c.Rays.push_back(vtkShadingBench::ToRTCRay(o));
       c.TFar0.push_back(o.TFar);
       c.RayPoint.push_back(static_cast<uint32_t>(i));
       c.RaySlot.push_back(o.Slot);

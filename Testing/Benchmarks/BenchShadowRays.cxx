@@ -357,20 +357,7 @@ int main(int argc, char* argv[])
     tracer.OcclusionRays(points[p], pointRays, rawCounts);
     for (const vtkShadingCore::OcclusionRay& o : pointRays)
     {
-      RTCRay ray;
-      ray.org_x = o.Origin[0];
-      ray.org_y = o.Origin[1];
-      ray.org_z = o.Origin[2];
-      ray.dir_x = o.Direction[0];
-      ray.dir_y = o.Direction[1];
-      ray.dir_z = o.Direction[2];
-      ray.tnear = 0.0f;
-      ray.tfar = o.TFar;
-      ray.time = 0.0f;
-      ray.mask = 0xFFFFFFFFu;
-      ray.id = 0;
-      ray.flags = 0;
-      rays.push_back(ray);
+      rays.push_back(vtkShadingBench::ToRTCRay(o));
       slots.push_back(p * stride + o.Slot);
     }
   }

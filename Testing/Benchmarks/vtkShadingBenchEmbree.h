@@ -57,6 +57,25 @@ inline RTCScene BuildRawScene(RTCDevice device,
   return rtc;
 }
 
+/// The ray service's occlusion ray as Embree's (tnear 0, every mask bit).
+inline RTCRay ToRTCRay(const vtkShadingCore::OcclusionRay& o)
+{
+  RTCRay ray;
+  ray.org_x = o.Origin[0];
+  ray.org_y = o.Origin[1];
+  ray.org_z = o.Origin[2];
+  ray.dir_x = o.Direction[0];
+  ray.dir_y = o.Direction[1];
+  ray.dir_z = o.Direction[2];
+  ray.tnear = 0.0f;
+  ray.tfar = o.TFar;
+  ray.time = 0.0f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  return ray;
+}
+
 } // namespace vtkShadingBench
 
 #endif
