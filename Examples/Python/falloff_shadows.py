@@ -12,7 +12,7 @@ import vtkshading
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkPlaneSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkWindowToImageFilter)
+                                         vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
 
 import vtkshading_examples as ex
@@ -55,10 +55,7 @@ shading = vtkshading.vtkBlinnPhongPass()
 shading.SetDelegatePass(vtkRenderStepsPass())
 shading.SetFrequencyToFragment()
 renderer.SetPass(shading)
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(400, 300)
+window = ex.offscreen_window(400, 300)
 window.AddRenderer(renderer)
 window.Render()
 print("shader variant: %s" % shading.GetShaderVariantKey())

@@ -7,7 +7,6 @@ import sys
 
 import vtkshading
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 import vtkshading_examples as ex
 
@@ -22,10 +21,7 @@ bounds = normals.GetOutput().GetBounds()
 center = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
 size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
 
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(600, 220)
+window = ex.offscreen_window(600, 220)
 for column, frequency in enumerate(("Face", "Vertex", "Fragment")):
     renderer = ex.add_view(window, (column / 3.0, 0.0, (column + 1) / 3.0, 1.0),
                            normals.GetOutputPort(), (0.85, 0.6, 0.4),

@@ -15,7 +15,7 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkLight,
-                                         vtkPolyDataMapper, vtkRenderer, vtkRenderWindow)
+                                         vtkPolyDataMapper, vtkRenderer)
 
 import vtkshading_examples as ex
 
@@ -107,10 +107,7 @@ def add_view(window, viewport, array_name, value_range, stops, title):
     window.AddRenderer(renderer)
 
 
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(760, 320)
+window = ex.offscreen_window(760, 320)
 # Irradiance from black through red to pale yellow, clipped at 1 (the key light alone gives
 # 1.2 / 1.5^2, about 0.5, on the ground below it); AO from black (occluded) to white (open).
 add_view(window, (0.0, 0.0, 0.5, 1.0), "Irradiance", (0.0, 1.0),

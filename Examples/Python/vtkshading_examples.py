@@ -7,7 +7,7 @@ import time
 
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer,
-                                         vtkWindowToImageFilter)
+                                         vtkRenderWindow, vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
 
 import vtkshading
@@ -62,6 +62,15 @@ def add_view(window, viewport, port, colour, light_position, intensity, ambient,
     renderer.SetPass(shading)
     window.AddRenderer(renderer)
     return renderer
+
+
+def offscreen_window(width, height):
+    """An offscreen render window without multisampling (strict baselines need exact pixels)."""
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(width, height)
+    return window
 
 
 def save_and_check(window, path, baseline=None):

@@ -10,7 +10,6 @@ import vtkshading
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
 from vtkmodules.vtkFiltersSources import vtkCubeSource
-from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 import vtkshading_examples as ex
 
@@ -33,10 +32,7 @@ for i in range(points.GetNumberOfPoints()):
     r = math.sqrt(x * x + y * y + z * z)
     points.SetPoint(i, x / r, y / r, z / r)
 
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(640, 180)
+window = ex.offscreen_window(640, 180)
 for column, weighting in enumerate(("Uniform", "Area", "Angle", "Max")):
     normals = vtkshading.vtkVertexNormals()
     normals.SetInputData(mesh)

@@ -179,12 +179,8 @@ LightSpec PointLight(double x, double y, double z, double intensity)
 /// Shines along focal - position = -(x, y, z).
 LightSpec DirectionalLight(double x, double y, double z, double intensity)
 {
-  LightSpec s;
+  LightSpec s = PointLight(x, y, z, intensity);
   s.Positional = false;
-  s.Position[0] = x;
-  s.Position[1] = y;
-  s.Position[2] = z;
-  s.Intensity = intensity;
   return s;
 }
 
