@@ -30,7 +30,8 @@
 // The filter runs in stages:
 //   1. the lights (those switched on, intensity only) and the receivers' shading points: at the
 //      points with their normals, or at the cell centroids with the face normals;
-//   2. the ray service's scene: receivers and occluders as triangles;
+//   2. the ray service's scene: receivers and occluders as triangles, kept (with the shading
+//      points) while the geometry and the association are unchanged;
 //   3. the visibility of every shading point (shadow rays to each light, AO rays), in blocks of
 //      256 points per vtkSMPTools task, and from it the arrays.
 
