@@ -7,6 +7,11 @@ vtkshading_find_vtk_components(FiltersCore FiltersSources FiltersModeling IOPLY 
 
 include("${CMAKE_CURRENT_SOURCE_DIR}/vtkShadingStudyModel.cmake")
 
+# The float read-back (vtkFramebufferPass, RGBA32F): the study and its read-back test link it.
+add_library(vtkshading_study_readback STATIC vtkShadingStudyReadback.cxx)
+target_include_directories(vtkshading_study_readback PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vtkshading_study_readback PUBLIC VTK::RenderingOpenGL2 PRIVATE VTK::opengl)
+
 add_executable(vtkshading-study
   vtkshading-study.cxx
   vtkShadingStudyArguments.cxx
@@ -19,7 +24,8 @@ add_executable(vtkshading-study
 target_compile_definitions(vtkshading-study PRIVATE
   VTKSHADING_DATA_DIR="${VTKSHADING_DATA_DIR}"
   VTKSHADING_INSTALLED_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATAROOTDIR}/vtkShading")
-target_link_libraries(vtkshading-study PRIVATE vtkshading_study_model vtkshading_examples_common
+target_link_libraries(vtkshading-study PRIVATE vtkshading_study_model vtkshading_study_readback
+  vtkshading_examples_common
   vtkShading::Shading VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling VTK::IOPLY
   VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingContextOpenGL2
   VTK::ViewsContext2D VTK::ChartsCore VTK::InteractionStyle)

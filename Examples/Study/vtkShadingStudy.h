@@ -53,10 +53,11 @@ std::string RunNormalsStudy(const std::string& out, StudyMode mode);
 struct Row
 {
   std::string Surface;
-  std::string Renderer;  ///< gpu-pass or cpu-reference
-  std::string Frequency; ///< face, vertex, fragment
-  std::string Weighting; ///< uniform, area, angle, max; "face" for Face frequency
-  std::string Precision; ///< float (GPU pass), double (CPU reference), double-points
+  std::string Renderer;          ///< gpu-pass or cpu-reference
+  std::string Frequency;         ///< face, vertex, fragment
+  std::string Weighting;         ///< uniform, area, angle, max; "face" for Face frequency
+  std::string Precision;         ///< float (GPU pass), double (CPU reference), double-points
+  std::string Readback = "none"; ///< float32, uint8 (GPU pass), float64 (CPU reference)
   long long Triangles = 0;
   std::string Effects = "none"; ///< none, shadows, shadows+ao
   std::string Reference;        ///< what the error is measured against

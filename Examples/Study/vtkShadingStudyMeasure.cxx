@@ -28,7 +28,7 @@ GpuScene::GpuScene()
   this->Renderer->SetBackground(0.0, 0.0, 0.0);
   this->Renderer->AutomaticLightCreationOff();
   this->Pass->SetDelegatePass(vtkNew<vtkRenderStepsPass>());
-  this->Renderer->SetPass(this->Pass);
+  this->Float.Wrap(this->Renderer, this->Pass);
 }
 
 void GpuScene::SetScene(const SceneSpec& s)
@@ -56,12 +56,14 @@ void GpuScene::SetEffects(bool shadows, int aoSamples)
 Frame GpuScene::Render(int frequency, int frames, FrameTimes& times)
 {
   this->Pass->SetFrequency(frequency);
-  vtkNew<vtkUnsignedCharArray> pixels;
+  std::vector<float> rgb;
+  int w = 0, h = 0;
+  bool isFloat = false;
   auto once = [&]
   {
     const double t0 = NowMs();
     this->Window->Render();
-    this->Window->GetPixelData(0, 0, kImageSize - 1, kImageSize - 1, 0, pixels, 0);
+    isFloat = this->Float.Read(this->Window, rgb, w, h) && w == kImageSize && h == kImageSize;
     const double build = 1000.0 * this->Pass->GetLastBVHBuildTime();
     if (build > 0.0)
     {
@@ -89,17 +91,27 @@ Frame GpuScene::Render(int frequency, int frames, FrameTimes& times)
   Frame f;
   f.W = f.H = kImageSize;
   const size_t n = static_cast<size_t>(kImageSize) * kImageSize;
-  f.Bytes.assign(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * n);
   f.RGB.resize(3 * n);
+  if (isFloat)
+  {
+    f.Readback = FloatReadback::Name();
+    f.RGB.assign(rgb.begin(), rgb.end());
+  }
+  else
+  {
+    f.Readback = "uint8"; // the window's 8-bit pixels
+    vtkNew<vtkUnsignedCharArray> pixels;
+    this->Window->GetPixelData(0, 0, kImageSize - 1, kImageSize - 1, 0, pixels, 0);
+    for (size_t k = 0; k < 3 * n; ++k)
+    {
+      f.RGB[k] = pixels->GetValue(static_cast<vtkIdType>(k)) / 255.0;
+    }
+  }
   f.Coverage.resize(n);
   for (size_t p = 0; p < n; ++p)
   {
-    const unsigned char* c = &f.Bytes[3 * p];
-    for (int k = 0; k < 3; ++k)
-    {
-      f.RGB[3 * p + k] = c[k] / 255.0;
-    }
-    f.Coverage[p] = (c[0] | c[1] | c[2]) ? 1 : 0;
+    const double* c = &f.RGB[3 * p];
+    f.Coverage[p] = (c[0] > 0.0 || c[1] > 0.0 || c[2] > 0.0) ? 1 : 0;
   }
   return f;
 }
@@ -184,6 +196,7 @@ Frame RenderReference(const SceneSpec& s, const std::vector<vtkPolyData*>& meshe
     cam, kImageSize, kImageSize, static_cast<vtkShadingCore::ShadingFrequency>(run.Frequency));
   times.RaysMs = NowMs() - t0;
   Frame f;
+  f.Readback = "float64"; // no read-back: the reference's image is computed in double
   f.W = img.Width;
   f.H = img.Height;
   f.RGB.assign(img.RGB.begin(), img.RGB.end());

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * The two renderers vtkshading-study measures, timed, and the error of their images: the GPU pass
- * (vtkBlinnPhongPass in an offscreen window, 8-bit frames) and the CPU reference renderer
+ * (vtkBlinnPhongPass in an offscreen window, rendered into an RGBA32F framebuffer and read back in
+ * float, vtkShadingStudyReadback.h) and the CPU reference renderer
  * (Embree, double, with its BVH build and its rays timed apart); the progress line on stderr.
  */
 #ifndef vtkShadingStudyMeasure_h
@@ -9,6 +10,7 @@
 
 #include "vtkShadingStudy.h"
 #include "vtkShadingStudyMetrics.h"
+#include "vtkShadingStudyReadback.h"
 #include "vtkShadingStudyScenes.h"
 #include "vtkShadingStudyTruth.h"
 
@@ -31,7 +33,7 @@ struct Frame
   int W = 0, H = 0;
   std::vector<double> RGB;
   std::vector<unsigned char> Coverage;
-  std::vector<unsigned char> Bytes; ///< 8-bit RGB (GPU frames)
+  std::string Readback = "none"; ///< float32 / uint8 (GPU frames), float64 (CPU reference)
 };
 
 /// The times (ms) of one configuration; each renderer sets those it measures.
@@ -58,7 +60,8 @@ public:
   /// Shadows (vtkRenderer::UseShadows) and ambient occlusion (samples, 0 = off) of the pass.
   void SetEffects(bool shadows, int aoSamples);
 
-  /// Renders one warm-up frame and `frames` timed ones (Render() and the pixel read-back);
+  /// Renders one warm-up frame and `frames` timed ones (Render() and the float read-back of
+  /// vtkShadingStudyReadback.h; the window's 8-bit pixels where that fails: Readback says which);
   /// returns the last frame. DrawMs is the median frame time less the pass's ray stage
   /// (RaysMs, its median: the CPU's Embree visibility work) and BVH build (BVHMs: the last
   /// build of the current geometry, which happens in the first frame after it changed).
@@ -73,6 +76,7 @@ private:
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkBlinnPhongPass> Pass;
+  FloatReadback Float;
   double BuildMs = 0.0; // the last BVH build of the pass (ms)
 };
 

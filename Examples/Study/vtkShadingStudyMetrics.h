@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace vtkShadingStudy
@@ -42,6 +43,18 @@ struct ErrorStats
 inline double QuantisationFloor()
 {
   return 1.0 / (255.0 * std::sqrt(12.0));
+}
+
+/// The rounding floor of a read-back (results.csv's `readback`): the RMSE of uniform rounding to
+/// its spacing below 1, spacing / sqrt(12): uint8 1/255 (QuantisationFloor), float32 2^-24,
+/// float64 2^-53; 0 for anything else.
+inline double ReadbackFloor(const std::string& readback)
+{
+  const double spacing = readback == "uint8"
+    ? 1.0 / 255.0
+    : (readback == "float32" ? std::ldexp(1.0, -24)
+                             : (readback == "float64" ? std::ldexp(1.0, -53) : 0.0));
+  return spacing / std::sqrt(12.0);
 }
 
 /// 1 where a pixel is a silhouette pixel of the comparison (see the file comment).

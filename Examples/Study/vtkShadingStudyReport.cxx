@@ -76,7 +76,8 @@ vtkPlot* AddSeries(
 
 std::string CsvHeader()
 {
-  return "surface,renderer,frequency,weighting,precision,triangles,effects,reference,rmse,max_abs,"
+  return "surface,renderer,frequency,weighting,precision,readback,triangles,effects,reference,rmse,"
+         "max_abs,"
          "rmse_interior,max_interior,rmse_silhouette,max_silhouette,interior_px,silhouette_px,"
          "normals_ms,bvh_ms,rays_ms,draw_ms,total_ms,first_frame_ms";
 }
@@ -86,11 +87,11 @@ std::string CsvRow(const Row& r)
   std::ostringstream s;
   s.precision(6);
   s << r.Surface << "," << r.Renderer << "," << r.Frequency << "," << r.Weighting << ","
-    << r.Precision << "," << r.Triangles << "," << r.Effects << "," << r.Reference << "," << r.RMSE
-    << "," << r.Max << "," << r.InteriorRMSE << "," << r.InteriorMax << "," << r.SilhouetteRMSE
-    << "," << r.SilhouetteMax << "," << r.InteriorPixels << "," << r.SilhouettePixels << ","
-    << r.NormalsMs << "," << r.BVHMs << "," << r.RaysMs << "," << r.DrawMs << "," << r.TotalMs()
-    << "," << r.FirstFrameMs;
+    << r.Precision << "," << r.Readback << "," << r.Triangles << "," << r.Effects << ","
+    << r.Reference << "," << r.RMSE << "," << r.Max << "," << r.InteriorRMSE << "," << r.InteriorMax
+    << "," << r.SilhouetteRMSE << "," << r.SilhouetteMax << "," << r.InteriorPixels << ","
+    << r.SilhouettePixels << "," << r.NormalsMs << "," << r.BVHMs << "," << r.RaysMs << ","
+    << r.DrawMs << "," << r.TotalMs() << "," << r.FirstFrameMs;
   return s.str();
 }
 
@@ -98,12 +99,13 @@ std::string MdRow(const Row& r)
 {
   char b[512];
   std::snprintf(b, sizeof(b),
-    "| %s | %s | %s | %s | %s | %lld | %s | %.4f | %.3f | %.4f | %.3f | %.4f | %.3f | %.3f | %.3f "
+    "| %s | %s | %s | %s | %s | %s | %lld | %s | %.4f | %.3f | %.4f | %.3f | %.4f | %.3f | %.3f | "
+    "%.3f "
     "| %.3f | %.3f | %.3f |\n",
     r.Surface.c_str(), r.Renderer.c_str(), r.Frequency.c_str(), r.Weighting.c_str(),
-    r.Precision.c_str(), r.Triangles, r.Effects.c_str(), r.RMSE, r.Max, r.InteriorRMSE,
-    r.InteriorMax, r.SilhouetteRMSE, r.SilhouetteMax, r.NormalsMs, r.BVHMs, r.RaysMs, r.DrawMs,
-    r.TotalMs());
+    r.Precision.c_str(), r.Readback.c_str(), r.Triangles, r.Effects.c_str(), r.RMSE, r.Max,
+    r.InteriorRMSE, r.InteriorMax, r.SilhouetteRMSE, r.SilhouetteMax, r.NormalsMs, r.BVHMs,
+    r.RaysMs, r.DrawMs, r.TotalMs());
   return b;
 }
 
@@ -125,10 +127,19 @@ std::string MethodSection(const ReportInfo& info)
         "covered in both; the overall figures cover both sets. GPU coverage: any non-black pixel "
         "(black background; the ambient term keeps every surface pixel at least "
         "ka Ia = 0.06 > 1/255).\n"
-     << "- 8-bit floor: the GPU images are 8-bit, so even a perfect image has an RMSE of about "
-        "1/(255 sqrt 12) = "
+     << "- Read-back (`readback`): the GPU pass renders into an RGBA32F framebuffer "
+        "(vtkFramebufferPass, vtkTextureObject::Float32, around the pass) whose colour texture is "
+        "read with glGetTexImage(GL_RGBA, GL_FLOAT) and clamped to [0, 1] like the truth: "
+        "`float32`, rounding floor 2^-24/sqrt 12 = "
+     << Fmt("%.1e", ReadbackFloor("float32"))
+     << ". `uint8` (only where the float texture could not be read) is the window's 8-bit "
+        "pixels, floor 1/(255 sqrt 12) = "
      << Fmt("%.5f", QuantisationFloor())
-     << " against the truth; the CPU reference's images are floats and have no such floor.\n"
+     << ". The CPU reference's rows are `float64`: no read-back, its image is computed in "
+        "double.\n"
+     << "- Convergence: the slope of log(interior RMSE) against log(triangles), a least-squares "
+        "fit over every level of one (surface, frequency, weighting) series of the GPU pass "
+        "(second order in the edge length h is slope -1, since triangles ~ 1/h^2).\n"
      << "- Bunny: no analytic truth; the reference is the GPU Fragment image (area weighting) of "
         "the bunny after "
      << info.BunnySubdivisions + 1
@@ -299,12 +310,16 @@ void WriteReport(const std::vector<Row>& rows, const ReportInfo& info, const std
      << "Computed from the table below (GPU pass; Face uses face normals, Vertex and Fragment "
         "the area-weighted vertex normals unless stated):\n\n"
      << info.Verdict << "\n"
+     << "## Convergence with tessellation\n\n"
+     << info.Convergence << "\n"
      << MethodSection(info) << info.NormalsReport << "\n"
      << "# Shading: error against the truth and time\n\n"
-     << "| surface | renderer | freq | weighting | precision | triangles | effects | RMSE | max | "
+     << "| surface | renderer | freq | weighting | precision | readback | triangles | effects | "
+        "RMSE | max | "
         "RMSE int | max int | RMSE sil | max sil | normals ms | BVH ms | rays ms | draw ms | "
         "total ms |\n"
-     << "|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "|---|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "\n";
   for (const Row& r : rows)
   {
     md << MdRow(r);

@@ -38,6 +38,7 @@ struct ReportInfo
   int AOSamples = 0;         ///< AO rays per shading point
   int Frames = 0;            ///< timed frames per GPU configuration
   std::string Verdict;       ///< Verdict()
+  std::string Convergence;   ///< ConvergenceTable()
   std::string NormalsReport; ///< part 1's Markdown (RunNormalsStudy)
 };
 

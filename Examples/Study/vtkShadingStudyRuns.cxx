@@ -33,6 +33,7 @@ void Study::GpuLevel(
     const Frame f = this->Gpu.Render(freq, this->Plan.Frames, t);
     r.DrawMs = t.DrawMs;
     r.FirstFrameMs = t.FirstFrameMs;
+    r.Readback = f.Readback;
     SetError(r, Compare(truth, f));
     this->Rows.push_back(r);
     this->Bar.Done(r);
@@ -203,6 +204,7 @@ void RunFalloffLevel(
         r.FirstFrameMs = t.FirstFrameMs;
         r.BVHMs = t.BVHMs;
         r.RaysMs = t.RaysMs;
+        r.Readback = fr.Readback;
         SetError(
           r, Compare(effect == 0 ? truths.Plain : (effect == 1 ? truths.Shadows : truths.AO), fr));
         study.Rows.push_back(r);
@@ -273,6 +275,7 @@ void RunPrecision(Study& study)
     const Frame fr = RenderReference(spec, { pd }, { vtkBlinnPhongPass::FRAGMENT }, t);
     r.BVHMs = t.BVHMs;
     r.RaysMs = t.RaysMs;
+    r.Readback = fr.Readback;
     SetError(r, Compare(truth, fr));
     study.Rows.push_back(r);
     study.Bar.Done(r);
@@ -288,6 +291,7 @@ void RunPrecision(Study& study)
     const Frame gf = study.Gpu.Render(vtkBlinnPhongPass::FRAGMENT, study.Plan.Frames, gt);
     g.DrawMs = gt.DrawMs;
     g.FirstFrameMs = gt.FirstFrameMs;
+    g.Readback = gf.Readback;
     SetError(g, Compare(truth, gf));
     study.Rows.push_back(g);
     study.Bar.Done(g);

@@ -5,6 +5,7 @@
 #include "vtkShadingStudyScenes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -53,7 +54,9 @@ std::vector<const Row*> Pareto(std::vector<const Row*> rows)
   double best = 1e300;
   for (const Row* r : rows)
   {
-    if (r->RMSE < best)
+    // A slower row joins only if it is more accurate by more than its read-back's rounding floor:
+    // rows tied at the floor (rounding, not shading, tells them apart) do not.
+    if (r->RMSE < best - ReadbackFloor(r->Readback))
     {
       front.push_back(r);
       best = r->RMSE;
@@ -84,9 +87,9 @@ std::string Reach(const std::vector<Row>& rows, const std::string& surface, cons
   const Row* bestB = nullptr;
   for (const Row* rb : cb)
   {
-    if (rb->RMSE < 2.0 * QuantisationFloor())
+    if (rb->RMSE < 2.0 * ReadbackFloor(rb->Readback))
     {
-      continue; // within a factor 2 of the 8-bit floor: rounding, not shading, decides
+      continue; // within a factor 2 of the read-back's floor: rounding, not shading, decides
     }
     const Row* cheapest = nullptr;
     for (const Row* ra : ca)
@@ -106,16 +109,17 @@ std::string Reach(const std::vector<Row>& rows, const std::string& surface, cons
   if (!bestA)
   {
     std::snprintf(s, sizeof(s),
-      "%s: %s never reaches a %s error above twice the 8-bit floor (coarsest: RMSE %.4f at %lld "
-      "triangles) in the measured range; its best is RMSE %.4f at %lld triangles.",
+      "%s: %s never reaches a %s error above twice the read-back floor (coarsest: RMSE %.3g at "
+      "%lld "
+      "triangles) in the measured range; its best is RMSE %.3g at %lld triangles.",
       surface.c_str(), a.c_str(), b.c_str(), cb.front()->RMSE, cb.front()->Triangles,
       ca.back()->RMSE, ca.back()->Triangles);
     return s;
   }
   std::snprintf(s, sizeof(s),
-    "%s: %s at %lld triangles (RMSE %.4f, %.2f ms) reaches %s's error at %lld triangles "
-    "(RMSE %.4f, %.2f ms) for %.0f%% of its time; that is the finest %s level above twice the "
-    "8-bit floor it matches (%s goes down to RMSE %.4f at %lld triangles, %s to %.4f).",
+    "%s: %s at %lld triangles (RMSE %.3g, %.2f ms) reaches %s's error at %lld triangles "
+    "(RMSE %.3g, %.2f ms) for %.0f%% of its time; that is the finest %s level above twice the "
+    "read-back floor it matches (%s goes down to RMSE %.3g at %lld triangles, %s to %.3g).",
     surface.c_str(), a.c_str(), bestA->Triangles, bestA->RMSE, bestA->TotalMs(), b.c_str(),
     bestB->Triangles, bestB->RMSE, bestB->TotalMs(), 100.0 * bestA->TotalMs() / bestB->TotalMs(),
     b.c_str(), b.c_str(), cb.back()->RMSE, cb.back()->Triangles, a.c_str(), ca.back()->RMSE);
@@ -193,8 +197,8 @@ void ParetoLines(
 }
 
 /// The best weighting per surface for Vertex and Fragment, at the finest level whose
-/// area-weighted interior error is still at least 3 times the 8-bit floor (finer levels are all
-/// at the floor).
+/// area-weighted interior error is still at least 3 times its read-back floor (finer levels are
+/// all at the floor).
 void WeightingLines(
   std::ostringstream& v, const std::vector<Row>& rows, const std::vector<std::string>& surfaces)
 {
@@ -205,7 +209,7 @@ void WeightingLines(
       long long finest = 0;
       for (const Row* r : Curve(rows, s, f, "area"))
       {
-        if (!finest || r->InteriorRMSE >= 3.0 * QuantisationFloor())
+        if (!finest || r->InteriorRMSE >= 3.0 * ReadbackFloor(r->Readback))
         {
           finest = r->Triangles;
         }
@@ -258,13 +262,32 @@ void PrecisionLine(std::ostringstream& v, const std::vector<Row>& rows)
   }
   if (gpu && cpu && dp)
   {
-    v << "- precision (sphere, fragment, " << finest << " triangles): GPU float RMSE "
-      << Fmt("%.5f", gpu->RMSE) << " (interior " << Fmt("%.5f", gpu->InteriorRMSE)
-      << "), CPU double " << Fmt("%.5f", cpu->RMSE) << " (interior "
-      << Fmt("%.5f", cpu->InteriorRMSE) << ", no 8-bit rounding; the 8-bit floor is "
+    v << "- precision (sphere, fragment, " << finest << " triangles): GPU float (" << gpu->Readback
+      << " read-back) RMSE " << Fmt("%.6f", gpu->RMSE) << " (interior "
+      << Fmt("%.6f", gpu->InteriorRMSE) << "), CPU double " << Fmt("%.6f", cpu->RMSE)
+      << " (interior " << Fmt("%.6f", cpu->InteriorRMSE) << "): the float-vs-double gap is "
+      << Fmt("%+.2e", gpu->InteriorRMSE - cpu->InteriorRMSE) << " in interior RMSE (8-bit floor "
       << Fmt("%.5f", QuantisationFloor()) << "); normals from double points: RMSE "
-      << Fmt("%.5f", dp->RMSE) << ", normals " << Fmt("%.2f", dp->NormalsMs) << " ms against "
+      << Fmt("%.6f", dp->RMSE) << ", normals " << Fmt("%.2f", dp->NormalsMs) << " ms against "
       << Fmt("%.2f", gpu->NormalsMs) << " ms from float points.\n";
+  }
+  std::ostringstream gaps;
+  for (const Row& r : rows)
+  {
+    const Row* g = r.Surface == "sphere" && r.Renderer == "cpu-reference" && r.Effects == "none"
+      ? Find(rows, "sphere", "fragment", "area", r.Triangles)
+      : nullptr;
+    if (g)
+    {
+      gaps << (gaps.tellp() > 0 ? ", " : "") << r.Triangles << ": "
+           << Fmt("%+.2e", g->InteriorRMSE - r.InteriorRMSE);
+    }
+  }
+  if (gaps.tellp() > 0)
+  {
+    v << "- float-vs-double gap (sphere, fragment, area; GPU interior RMSE less CPU reference "
+         "interior RMSE) by triangles: "
+      << gaps.str() << ".\n";
   }
 }
 
@@ -305,6 +328,49 @@ void FalloffLines(std::ostringstream& v, const std::vector<Row>& rows)
       << " (interior " << Fmt("%.5f", e[1]->InteriorRMSE) << ") with exact shadows.\n";
   }
 }
+}
+
+double ConvergenceSlope(const std::vector<const Row*>& series)
+{
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const Row* r : series)
+  {
+    if (r->Triangles <= 0 || !(r->InteriorRMSE > 0.0))
+    {
+      continue;
+    }
+    const double x = std::log(double(r->Triangles)), y = std::log(r->InteriorRMSE);
+    n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double d = n * sxx - sx * sx;
+  return n >= 2 && d > 0.0 ? (n * sxy - sx * sy) / d : std::nan("");
+}
+
+std::string ConvergenceTable(const std::vector<Row>& rows, const std::vector<std::string>& surfaces)
+{
+  std::ostringstream t;
+  t << "Slope of log(interior RMSE) against log(triangles), GPU pass, every level (-1: second "
+       "order in the edge length):\n\n"
+    << "| surface | frequency | uniform | area | angle | max |\n|---|---|---:|---:|---:|---:|\n";
+  for (const std::string& s : surfaces)
+  {
+    t << "| " << s << " | face | " << Fmt("%.2f", ConvergenceSlope(Curve(rows, s, "face", "face")))
+      << " | | | |\n";
+    for (const char* f : { "vertex", "fragment" })
+    {
+      t << "| " << s << " | " << f << " |";
+      for (int w : Weightings())
+      {
+        t << " " << Fmt("%.2f", ConvergenceSlope(Curve(rows, s, f, WeightingName(w)))) << " |";
+      }
+      t << "\n";
+    }
+  }
+  return t.str();
 }
 
 std::string Verdict(const std::vector<Row>& rows, const std::vector<std::string>& surfaces)

@@ -29,6 +29,14 @@ std::vector<const Row*> Pareto(std::vector<const Row*> rows);
 /// The weighting a frequency's curves use: "face" for Face, else "area".
 std::string WeightingFor(const std::string& frequency);
 
+/// The least-squares slope of log(interior RMSE) against log(triangles) over `series` (NaN for
+/// fewer than two usable rows).
+double ConvergenceSlope(const std::vector<const Row*>& series);
+
+/// The convergence slopes of every (surface, frequency, weighting) series: a Markdown table.
+std::string ConvergenceTable(
+  const std::vector<Row>& rows, const std::vector<std::string>& surfaces);
+
 /// The verdict: one Markdown list item a line.
 std::string Verdict(const std::vector<Row>& rows, const std::vector<std::string>& surfaces);
 

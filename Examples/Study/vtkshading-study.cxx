@@ -88,9 +88,11 @@ int main(int argc, char* argv[])
   info.AOSamples = plan.AOSamples;
   info.Frames = plan.Frames;
   info.Verdict = Verdict(study->Rows, plan.Surfaces);
+  info.Convergence = ConvergenceTable(study->Rows, plan.Surfaces);
   WriteReport(study->Rows, info, out + "/report.md");
 
   std::printf("## Verdict\n\n%s\n", info.Verdict.c_str());
+  std::printf("## Convergence with tessellation\n\n%s\n", info.Convergence.c_str());
   std::printf("study: %zu configurations in %.0f s\n", study->Rows.size(), info.WallS);
   study.reset(); // its render window goes before the display connection
   vtkshade::CloseDisplay(display);

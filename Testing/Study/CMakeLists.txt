@@ -21,6 +21,14 @@ target_link_libraries(vtkshading-study-check PRIVATE VTK::IOImage VTK::CommonDat
 if (NOT TARGET vtkshading-study)
   return ()
 endif ()
+# The float read-back of the study's GPU images (needs a display).
+add_executable(TestStudyFloatReadback TestStudyFloatReadback.cxx)
+target_link_libraries(TestStudyFloatReadback PRIVATE vtkshading_study_readback
+  VTK::FiltersSources VTK::RenderingOpenGL2 GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestStudyFloatReadback MODULES VTK::RenderingOpenGL2)
+add_test(NAME TestStudyFloatReadback COMMAND TestStudyFloatReadback)
+set_tests_properties(TestStudyFloatReadback PROPERTIES LABELS "study;rendering")
+
 set(_dir "${CMAKE_CURRENT_BINARY_DIR}/smoke")
 add_test(NAME StudySmoke.Run COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshading-study>"
   "-DDIR=${_dir}" -P "${CMAKE_CURRENT_SOURCE_DIR}/RunStudy.cmake")

@@ -210,3 +210,46 @@ TEST(StudyMetrics, EightBitFloor)
   EXPECT_NEAR(e.InteriorRMSE / QuantisationFloor(), 1.0, 0.05);
   EXPECT_LE(e.Max, 0.5 / 255.0 + 1e-12);
 }
+
+// The same known perturbations on a float image (what the study's float32 read-back gives):
+// a perturbation far below the 8-bit floor is measured exactly, and rounding the truth to float
+// leaves an RMSE at the float32 floor, thousands of times below the 8-bit one.
+TEST(StudyMetrics, FloatImagesKeepSubEightBitErrors)
+{
+  const Img t = Disc(96, 80, 48.0, 40.0, 30.0, 0.5);
+  const std::vector<unsigned char> band = SilhouetteMask(t.W, t.H, t.Cov, t.Cov);
+  const double d = std::ldexp(1.0, -14); // 6.1e-5, a sixtieth of 1/255, exact in float
+  Img test = t;
+  for (int p = 0; p < t.W * t.H; ++p)
+  {
+    if (!band[p] && t.Cov[p])
+    {
+      test.RGB[3 * p + 2] = static_cast<float>(t.RGB[3 * p + 2] + d); // as a float read-back
+    }
+  }
+  const ErrorStats e = Cmp(t, test);
+  EXPECT_NEAR(e.InteriorRMSE, d / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(e.InteriorMax, d, 1e-15);
+  EXPECT_EQ(e.SilhouetteRMSE, 0.0);
+  EXPECT_LT(e.InteriorRMSE, QuantisationFloor() / 10.0);
+
+  // A smooth image in (0, 1) rounded to float: the error is below half a float spacing per value
+  // and the RMSE within the float32 floor.
+  Img smooth = t;
+  for (size_t k = 0; k < smooth.RGB.size(); ++k)
+  {
+    smooth.RGB[k] = smooth.Cov[k / 3] ? 0.5 + 0.4 * std::sin(0.01 * double(k)) : 0.0;
+  }
+  Img rounded = smooth;
+  for (double& v : rounded.RGB)
+  {
+    v = static_cast<float>(v);
+  }
+  const ErrorStats f = Cmp(smooth, rounded);
+  EXPECT_GT(f.InteriorRMSE, 0.0);
+  EXPECT_LE(f.Max, std::ldexp(1.0, -25));
+  EXPECT_LE(f.RMSE, 1.5 * ReadbackFloor("float32"));
+  EXPECT_LT(ReadbackFloor("float32"), QuantisationFloor() / 1000.0);
+  EXPECT_DOUBLE_EQ(ReadbackFloor("uint8"), QuantisationFloor());
+  EXPECT_EQ(ReadbackFloor("none"), 0.0);
+}

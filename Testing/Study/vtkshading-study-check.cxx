@@ -3,11 +3,12 @@
  * vtkshading-study-check DIR: checks what `vtkshading-study` wrote into DIR.
  *
  * - results.csv: the expected columns, one well-formed row per configuration (enumerated text
- *   fields, finite numbers in range, total_ms the sum of its parts), every frequency x
- *   weighting on every surface at three levels or more, the falloff scene's effects, and the
- *   error (RMSE) of each analytic surface falling strictly as tessellation rises for every
- *   frequency and weighting;
- * - report.md: the environment (OpenGL renderer, CPU), the verdict, one table row per CSV row;
+ *   fields, `readback` float32 on GPU rows and float64 on CPU reference rows, finite numbers in
+ * range, total_ms the sum of its parts), every frequency x weighting on every surface at three
+ * levels or more, the falloff scene's effects, and the error (RMSE) of each analytic surface
+ * falling strictly as tessellation rises for every frequency and weighting;
+ * - report.md: the environment (OpenGL renderer, CPU), the verdict, the convergence slopes, the
+ *   float-vs-double gap, one table row per CSV row;
  * - figure8.png: a readable PNG of 3 x N square tiles, each showing a shaded sphere;
  * - error_vs_time.png: a readable PNG chart (several colours on a white background);
  * - normals_accuracy.md/csv: present and not empty.
@@ -120,9 +121,9 @@ void CheckCsv(const std::string& dir, size_t& rowsOut)
   }
   const std::vector<std::string> header = Split(line);
   const std::vector<std::string> required = { "surface", "renderer", "frequency", "weighting",
-    "precision", "triangles", "effects", "reference", "rmse", "max_abs", "rmse_interior",
-    "max_interior", "rmse_silhouette", "max_silhouette", "interior_px", "silhouette_px",
-    "normals_ms", "bvh_ms", "rays_ms", "draw_ms", "total_ms" };
+    "precision", "readback", "triangles", "effects", "reference", "rmse", "max_abs",
+    "rmse_interior", "max_interior", "rmse_silhouette", "max_silhouette", "interior_px",
+    "silhouette_px", "normals_ms", "bvh_ms", "rays_ms", "draw_ms", "total_ms" };
   std::map<std::string, size_t> col;
   for (size_t k = 0; k < header.size(); ++k)
   {
@@ -183,6 +184,12 @@ void CheckCsv(const std::string& dir, size_t& rowsOut)
     {
       Fail(where + ": unexpected text field");
       continue;
+    }
+    // GPU rows are read back in float (RGBA32F), the CPU reference's images are double.
+    const std::string readback = get("renderer") == "gpu-pass" ? "float32" : "float64";
+    if (get("readback") != readback)
+    {
+      Fail(where + ": readback '" + get("readback") + "', expected '" + readback + "'");
     }
     if ((get("frequency") == "face") != (get("weighting") == "face"))
     {
@@ -287,8 +294,9 @@ void CheckReport(const std::string& dir, size_t csvRows)
     Fail("report.md missing or empty");
     return;
   }
-  for (const char* s : { "OpenGL renderer: ", "CPU: ", "## Verdict", "| surface | renderer |",
-         "# Vertex normals", "8-bit floor" })
+  for (const char* s :
+    { "OpenGL renderer: ", "CPU: ", "## Verdict", "| surface | renderer |", "# Vertex normals",
+      "8-bit floor", "| readback |", "## Convergence with tessellation", "float-vs-double gap" })
   {
     if (md.find(s) == std::string::npos)
     {
