@@ -4,7 +4,7 @@ vtkshading_find_vtk_components(RenderingOpenGL2 RenderingCore InteractionStyle
   FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
 
 add_executable(vtkshade vtkshade.cxx vtkshadeArguments.cxx vtkshadeErrors.cxx
-  vtkshadeIrradiance.cxx vtkshadeLoad.cxx vtkshadeOutput.cxx vtkshadeScene.cxx)
+  vtkshadeIrradiance.cxx vtkshadeLoad.cxx vtkshadeOFF.cxx vtkshadeOutput.cxx vtkshadeScene.cxx)
 target_link_libraries(vtkshade PRIVATE vtkShading::Shading vtkshading_examples_common
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage)
@@ -25,17 +25,24 @@ add_test(NAME vtkshade.MakeInputs
   COMMAND "${CMAKE_COMMAND}" "-DDIR=${_dir}" -P "${CMAKE_CURRENT_SOURCE_DIR}/MakeInputs.cmake")
 set_tests_properties(vtkshade.MakeInputs PROPERTIES LABELS "cli" FIXTURES_SETUP vtkshade_inputs)
 
-# vtkshade_ok(NAME PNG SIZE [STDOUT regex] [FILE path [FILE_REGEX regex]] ARGS ...): renders
-# and checks the image (and that FILE is written, its text matching FILE_REGEX).
+# vtkshade_ok(NAME PNG SIZE [STDOUT regex] [FILE path [FILE_REGEX regex]] [CHECK args...]
+# ARGS ...): renders and checks the image (and that FILE is written, its text matching
+# FILE_REGEX); CHECK: more arguments of vtkshade-checkpng (comparisons with another image).
 function (vtkshade_ok name png size)
-  cmake_parse_arguments(PARSE_ARGV 3 _ok "" "STDOUT;FILE;FILE_REGEX" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 3 _ok "" "STDOUT;FILE;FILE_REGEX" "ARGS;CHECK")
   string(REPLACE ";" "|" _args "${_ok_ARGS}")
   set(_extra)
   foreach (_key IN ITEMS STDOUT FILE FILE_REGEX)
     if (DEFINED _ok_${_key})
-      list(APPEND _extra "-D${_key}=${_ok_${_key}}")
+      # A ';' would split the -D argument (and leave only the regex's start to be checked).
+      string(REPLACE ";" "." _value "${_ok_${_key}}")
+      list(APPEND _extra "-D${_key}=${_value}")
     endif ()
   endforeach ()
+  if (DEFINED _ok_CHECK)
+    string(REPLACE ";" "|" _check "${_ok_CHECK}")
+    list(APPEND _extra "-DCHECK=${_check}")
+  endif ()
   add_test(NAME vtkshade.${name} COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshade>"
     "-DARGS=${_args}" -DEXPECT=ok "-DPNG=${_dir}/${png}" -DSIZE=${size}
     "-DCHECKER=$<TARGET_FILE:vtkshade-checkpng>" ${_extra} -P "${_run}")
@@ -49,7 +56,7 @@ function (vtkshade_fail name)
   string(REPLACE ";" "|" _args "${_bad_ARGS}")
   set(_stderr)
   if (DEFINED _bad_STDERR)
-    set(_stderr "-DSTDERR=${_bad_STDERR}")
+    string(REPLACE ";" "." _stderr "-DSTDERR=${_bad_STDERR}") # see vtkshade_ok
   endif ()
   add_test(NAME vtkshade.Bad.${name} COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:vtkshade>"
     "-DARGS=${_args}" -DEXPECT=fail ${_stderr} -P "${_run}")
@@ -103,6 +110,58 @@ foreach (_file IN ITEMS tet.obj tet.stl tet.vtk tetgrid.vtk tet.vtp tet.gltf)
   vtkshade_ok(Format.${_file} ${_file}.png 200x200
     ARGS "${_dir}/${_file}" -o "${_dir}/${_file}.png" --size 200x200 --camera 30,20,1)
 endforeach ()
+
+# OFF (vtkshadeOFF): quads and triangles with comments, COFF with colours, ModelNet's header.
+foreach (_file IN ITEMS house.off house_colour.off house_modelnet.OFF)
+  vtkshade_ok(OFF.${_file} ${_file}.png 200x200 STDOUT "mesh: 9 points, 14 triangles"
+    ARGS "${_dir}/${_file}" -o "${_dir}/${_file}.png" --size 200x200 --camera 30,20,1)
+endforeach ()
+# Malformed OFF files: one error line each.
+foreach (_case IN ITEMS "nocounts|no vertex and face counts" "onecount|expected the counts"
+    "negative|vertex count '-3' is negative" "fraction|face count '1.5' is not an integer"
+    "wordcount|vertex count 'three' is not a number"
+    "range|line 6: face 0: the vertex index 7 is out of range \\[0, 3\\)"
+    "truncated_vertices|truncated: 4 vertices declared, 2 found"
+    "truncated_faces|truncated: 2 faces declared, 1 found"
+    "short_face|face 0 lists 3 of its 4 vertex indices" "twogon|face 0 has 2 vertices"
+    "nan|vertex 1: 'banana' is not a finite number" "overflow|'1e999' is not a finite number"
+    "garbage|not an OFF file" "binary|binary OFF is not supported" "4d|unsupported OFF variant")
+  string(REPLACE "|" ";" _case "${_case}")
+  list(GET _case 0 _name)
+  list(GET _case 1 _regex)
+  vtkshade_fail(OFF.${_name} STDERR "off_${_name}.off'?: .*${_regex}"
+    ARGS "${_dir}/off_${_name}.off" -o "${_dir}/x.png")
+endforeach ()
+
+# --ground: the house (convex, so it cannot shadow itself) without the ground, with it, and with
+# it and --shadows: the ground adds object pixels, and the shadows darken some of it.
+set(_view --size 320x240 --camera 20,25,1)
+vtkshade_ok(Ground.Plain ground_plain.png 320x240
+  ARGS "${_dir}/house.off" -o "${_dir}/ground_plain.png" ${_view})
+vtkshade_ok(Ground.NoShadows ground_noshadows.png 320x240 STDOUT "lights; ground"
+  CHECK --more-object-than "${_dir}/ground_plain.png" 20
+  ARGS "${_dir}/house.off" -o "${_dir}/ground_noshadows.png" ${_view} --ground)
+vtkshade_ok(Ground.Shadows ground_shadows.png 320x240 STDOUT "shadows; ground.*\\(gpu"
+  CHECK --more-object-than "${_dir}/ground_plain.png" 20
+  --darker-than "${_dir}/ground_noshadows.png" 2
+  ARGS "${_dir}/house.off" -o "${_dir}/ground_shadows.png" ${_view} --ground --shadows)
+vtkshade_ok(Ground.ShadowsAO.CPU ground_shadows_ao_cpu.png 320x240
+  STDOUT "shadows; AO 8 rays; ground.*\\(cpu"
+  CHECK --more-object-than "${_dir}/ground_plain.png" 20
+  ARGS "${_dir}/house.off" -o "${_dir}/ground_shadows_ao_cpu.png" ${_view} --ground --shadows
+  --ao 8 --cpu)
+set_tests_properties(vtkshade.Ground.Plain PROPERTIES FIXTURES_SETUP vtkshade_ground_plain)
+set_tests_properties(vtkshade.Ground.NoShadows PROPERTIES FIXTURES_SETUP vtkshade_ground_noshadows)
+foreach (_test IN ITEMS NoShadows Shadows ShadowsAO.CPU)
+  set_property(TEST vtkshade.Ground.${_test} APPEND PROPERTY FIXTURES_REQUIRED
+    vtkshade_ground_plain)
+endforeach ()
+set_property(TEST vtkshade.Ground.Shadows APPEND PROPERTY FIXTURES_REQUIRED
+  vtkshade_ground_noshadows)
+# The bunny on the ground at vertex frequency (the ground is a grid, so its shadows resolve).
+vtkshade_ok(Ground.Bunny bunny_ground.png 320x240 STDOUT "shadows; AO 4 rays; ground"
+  ARGS "${_bunny}" -o "${_dir}/bunny_ground.png" --size 320x240 --camera 0,20,1 --ground
+  --shadows --ao 4 --frequency vertex)
 
 # Bad inputs.
 vtkshade_fail(MissingFile STDERR "cannot open .*No such file"

@@ -69,3 +69,39 @@ file(WRITE "${DIR}/garbage.gltf" "{ \"asset\": not json")
 file(WRITE "${DIR}/mesh.xyz" "1 2 3\n")
 # All points the same: faces, but no extent.
 file(WRITE "${DIR}/flat.obj" "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n")
+
+# OFF (vtkshadeOFF): a house, a box with a pyramid roof (convex: it cannot shadow itself, so
+# what --shadows darkens is the ground), in quads and triangles, with whole-line and trailing
+# comments, blank lines and several number formats (a denormal, a hexadecimal float).
+set(_house_vertices "-1 0 -1\n1 0 -1\n1.0e0 0 1\n-1 0 1\n-1 1.5 -1\n"
+  "+1 1.5 -1\n1 0x1.8p0 1\n-1 1.5 1\n4.9406564584124654e-324 2.5 .0\n")
+set(_house_faces "4 0 1 2 3\n4 0 4 5 1\n4 1 5 6 2\n4 2 6 7 3\n4 3 7 4 0\n"
+  "3 4 8 5\n3 5 8 6\n3 6 8 7\n3 7 8 4\n")
+string(REPLACE "-1 0 -1\n" "-1 0 -1   # a trailing comment\n" _commented "${_house_vertices}")
+file(WRITE "${DIR}/house.off" "# a house: quads and triangles\nOFF\n\n# vertices faces edges\n"
+  "9 9 16\n\n" ${_commented} "\n# faces\n" ${_house_faces} "# the end\n")
+# COFF: colours after the vertex coordinates and after the face indices; the counts on the
+# keyword's line, without the edges.
+string(REGEX REPLACE "([^\n]*)\n" "\\1 0.5 0.5 0.5 1\n" _colour_vertices "${_house_vertices}")
+string(REGEX REPLACE "([^\n]*)\n" "\\1 255 0 0\n" _colour_faces "${_house_faces}")
+file(WRITE "${DIR}/house_colour.off" "COFF 9 9\n" ${_colour_vertices} ${_colour_faces})
+# ModelNet's header: the counts glued to the keyword; the extension in capitals.
+file(WRITE "${DIR}/house_modelnet.OFF" "OFF9 9 0\n" ${_house_vertices} ${_house_faces})
+
+# Malformed OFF files.
+set(_tri "0 0 0\n1 0 0\n0 1 0\n")
+file(WRITE "${DIR}/off_nocounts.off" "OFF\n# no counts\n\n")
+file(WRITE "${DIR}/off_onecount.off" "OFF\n3\n${_tri}3 0 1 2\n")
+file(WRITE "${DIR}/off_negative.off" "OFF\n-3 1 0\n${_tri}3 0 1 2\n")
+file(WRITE "${DIR}/off_fraction.off" "OFF\n3 1.5 0\n${_tri}3 0 1 2\n")
+file(WRITE "${DIR}/off_wordcount.off" "OFF\nthree 1 0\n${_tri}3 0 1 2\n")
+file(WRITE "${DIR}/off_range.off" "OFF\n3 1 0\n${_tri}3 0 1 7\n")
+file(WRITE "${DIR}/off_truncated_vertices.off" "OFF\n4 1 0\n0 0 0\n1 0 0\n")
+file(WRITE "${DIR}/off_truncated_faces.off" "OFF\n3 2 0\n${_tri}3 0 1 2\n")
+file(WRITE "${DIR}/off_short_face.off" "OFF\n3 1 0\n${_tri}4 0 1 2\n")
+file(WRITE "${DIR}/off_twogon.off" "OFF\n3 1 0\n${_tri}2 0 1\n")
+file(WRITE "${DIR}/off_nan.off" "OFF\n3 1 0\n0 0 0\n1 banana 0\n0 1 0\n3 0 1 2\n")
+file(WRITE "${DIR}/off_overflow.off" "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n")
+file(WRITE "${DIR}/off_garbage.off" "this is not an OFF file\n")
+file(WRITE "${DIR}/off_binary.off" "OFF BINARY\n\\0\\0\\0\\3")
+file(WRITE "${DIR}/off_4d.off" "4OFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n")

@@ -4,6 +4,8 @@
 #   EXPECT    "ok": exit 0, nothing on stderr, and (with PNG) the checker accepts the image;
 #             "fail": a non-zero exit and exactly one stderr line, starting with "vtkshade: "
 #   PNG       (ok) the output image: deleted first, then checked with CHECKER at SIZE (WxH)
+#   CHECK     (ok, optional) more arguments of CHECKER, separated by '|' (--more-object-than
+#             OTHER.png PCT, --darker-than OTHER.png PCT: comparisons with another image)
 #   STDOUT    (optional) a regular expression the standard output must match
 #   FILE      (ok, optional) another file the run writes (--write-irradiance): deleted first, then
 #             it must exist and, with FILE_REGEX, its text must match that regular expression
@@ -35,7 +37,8 @@ if (EXPECT STREQUAL "ok")
       message(FATAL_ERROR "'${PNG}' was not written")
     endif ()
     string(REPLACE "x" ";" _size "${SIZE}")
-    execute_process(COMMAND "${CHECKER}" "${PNG}" ${_size} RESULT_VARIABLE _crc
+    string(REPLACE "|" ";" _check "${CHECK}")
+    execute_process(COMMAND "${CHECKER}" "${PNG}" ${_size} ${_check} RESULT_VARIABLE _crc
       OUTPUT_VARIABLE _cout ERROR_VARIABLE _cerr)
     message(STATUS "${_cout}${_cerr}")
     if (NOT _crc STREQUAL "0")

@@ -18,8 +18,8 @@ namespace
 constexpr const char* kUsage =
   R"(usage: vtkshade INPUT -o OUTPUT.png [options]
 
-Renders a mesh (.ply .obj .stl .vtp .vtu .vtk .gltf .glb) with vertex normals and Blinn-Phong
-shading and writes a PNG.
+Renders a mesh (.ply .obj .stl .off .vtp .vtu .vtk .gltf .glb) with vertex normals and
+Blinn-Phong shading and writes a PNG. OFF: ASCII OFF, COFF, NOFF..., polygons of any size.
 
 options:
   -o, --output FILE        the PNG to write (required unless --interactive)
@@ -32,6 +32,9 @@ options:
   --specular ks,p          specular coefficient and power (default 0.3,40; any p >= 0)
   --shadows                shadows (Embree occlusion rays, at the shading frequency)
   --ao N                   ambient occlusion with N rays per shading point
+  --ground                 add a grey ground plane under the mesh (perpendicular to +y, the
+                           view-up before --camera; 1% of the box's diagonal below it, a square
+                           3x its larger horizontal extent) for the shadows and AO to fall on
   --write-irradiance F.vtp also write the mesh with vtkLightVisibility's arrays (LightVisibility
                            per light, Irradiance, AmbientOcclusion with --ao) at its points,
                            under the same lights (vtkXMLPolyDataWriter)
@@ -214,7 +217,8 @@ struct FlagOption
   const char* Name;
   bool Options::*Flag;
 };
-const FlagOption kFlagOptions[] = { { "--shadows", &Options::Shadows }, { "--cpu", &Options::CPU },
+const FlagOption kFlagOptions[] = { { "--shadows", &Options::Shadows },
+  { "--ground", &Options::Ground }, { "--cpu", &Options::CPU },
   { "--interactive", &Options::Interactive }, { "--progress", &Options::Progress },
   { "--quiet", &Options::Quiet }, { "-q", &Options::Quiet } };
 

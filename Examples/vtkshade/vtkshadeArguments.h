@@ -33,6 +33,7 @@ struct Options
   double Specular = 0.3;
   double SpecularPower = 40.0;
   bool Shadows = false;
+  bool Ground = false; // --ground: a ground plane under the mesh (see vtkshadeScene.h)
   int AOSamples = 0;
   int Width = 800;
   int Height = 600;

@@ -82,6 +82,10 @@ void WriteIrradiance(const Scene& scene, const Options& o, CapturingOutputWindow
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkLightVisibility> visibility;
   visibility->SetInputData(scene.Mesh);
+  if (scene.Ground)
+  {
+    visibility->SetOccluderData(scene.Ground); // the mesh occludes too, as in the image
+  }
   const std::vector<vtkSmartPointer<vtkLight>> lights = WorldLights(scene.Renderer);
   for (vtkLight* light : lights)
   {

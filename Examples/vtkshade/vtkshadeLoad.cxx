@@ -3,6 +3,7 @@
 #include "vtkshadeLoad.h"
 
 #include "vtkshadeErrors.h"
+#include "vtkshadeOFF.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCompositeDataGeometryFilter.h"
@@ -121,6 +122,10 @@ vtkSmartPointer<vtkDataObject> ReadData(
   {
     data = Read<vtkSTLReader>(path, log, what);
   }
+  else if (ext == ".off")
+  {
+    data = ReadOFF(path);
+  }
   else if (ext == ".vtp")
   {
     data = Read<vtkXMLPolyDataReader, true>(path, log, what, "not a VTK XML poly data (.vtp) file");
@@ -148,7 +153,7 @@ vtkSmartPointer<vtkDataObject> ReadData(
   else
   {
     Fail("unsupported file type '" + (ext.empty() ? path : ext) +
-      "' (.ply .obj .stl .vtp .vtu .vtk .gltf .glb)");
+      "' (.ply .obj .stl .off .vtp .vtu .vtk .gltf .glb)");
   }
   if (!data)
   {

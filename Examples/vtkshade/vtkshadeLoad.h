@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkshade's input: a mesh file read by the VTK reader its extension names (.ply .obj .stl .vtp
-// .vtu .vtk .gltf .glb), in a child process, and triangulated.
+// vtkshade's input: a mesh file read by the reader its extension names (.ply .obj .stl .off .vtp
+// .vtu .vtk .gltf .glb: VTK's, and vtkshadeOFF for .off), in a child process, and triangulated.
 #ifndef vtkshadeLoad_h
 #define vtkshadeLoad_h
 

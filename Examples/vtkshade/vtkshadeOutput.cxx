@@ -151,7 +151,8 @@ void Output::PrintSummary(const Scene& scene, const Timings& timings) const
             << " triangles; normals: " << WeightingName(o.Weighting)
             << "; frequency: " << FrequencyName(o.Frequency) << "; " << scene.Lights.size()
             << (o.Lights.empty() ? " default lights" : " lights") << (o.Shadows ? "; shadows" : "")
-            << (o.AOSamples > 0 ? "; AO " + std::to_string(o.AOSamples) + " rays" : "") << "\n";
+            << (o.AOSamples > 0 ? "; AO " + std::to_string(o.AOSamples) + " rays" : "")
+            << (scene.Ground ? "; ground" : "") << "\n";
   char line[160];
   std::snprintf(line, sizeof(line), "time: load %.3f s, normals %.3f s, render %.3f s (%s, %dx%d)",
     timings.Load, timings.Normals, timings.Render, this->Engine, o.Width, o.Height);

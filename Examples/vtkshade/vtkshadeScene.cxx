@@ -8,11 +8,14 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -108,8 +111,8 @@ void BoundingSphere(vtkPolyData* mesh, const Options& o, double centre[3], doubl
   }
 }
 
-// Adds the mesh with a neutral grey material and the options' specular term.
-void AddActor(vtkRenderer* renderer, vtkPolyData* mesh, const Options& o)
+// Adds mesh with a neutral grey material (diffuse colour grey) and the options' specular term.
+void AddActor(vtkRenderer* renderer, vtkPolyData* mesh, const Options& o, double grey)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
@@ -117,7 +120,7 @@ void AddActor(vtkRenderer* renderer, vtkPolyData* mesh, const Options& o)
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
-  property->SetColor(0.8, 0.8, 0.8);
+  property->SetColor(grey, grey, grey);
   property->SetAmbient(0.1);
   property->SetDiffuse(0.8);
   property->SetSpecular(o.Specular);
@@ -127,9 +130,79 @@ void AddActor(vtkRenderer* renderer, vtkPolyData* mesh, const Options& o)
   renderer->AddActor(actor);
 }
 
+// The ground of --ground: a square grid (kGroundCells^2 quads as triangles, so that vertex and
+// face frequencies resolve its shadows too) perpendicular to +y, the view-up FitCamera starts
+// from, a gap of 1% of the box's diagonal below the mesh's bounding box, 3x the box's larger
+// horizontal extent wide (the diagonal when the box has none), centred under the box; its
+// normals point up.
+constexpr int kGroundCells = 128;
+vtkSmartPointer<vtkPolyData> MakeGround(const double bounds[6])
+{
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double extent = std::max(dx, dz) > 0.0 ? std::max(dx, dz) : diagonal;
+  const double size = 3.0 * extent, step = size / kGroundCells;
+  const double x0 = 0.5 * (bounds[0] + bounds[1]) - 0.5 * size;
+  const double z0 = 0.5 * (bounds[4] + bounds[5]) - 0.5 * size;
+  const double y = bounds[2] - 0.01 * diagonal;
+  constexpr int n = kGroundCells + 1;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      points->InsertNextPoint(x0 + i * step, y, z0 + j * step);
+      normals->InsertNextTuple3(0.0, 1.0, 0.0);
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (int j = 0; j < kGroundCells; ++j)
+  {
+    for (int i = 0; i < kGroundCells; ++i)
+    {
+      // Counter-clockwise seen from +y: (x, z), (x, z+1), (x+1, z+1) and (x, z), (x+1, z+1),
+      // (x+1, z).
+      const vtkIdType p = j * n + i;
+      const vtkIdType a[3] = { p, p + n, p + n + 1 }, b[3] = { p, p + n + 1, p + 1 };
+      triangles->InsertNextCell(3, a);
+      triangles->InsertNextCell(3, b);
+    }
+  }
+  auto ground = vtkSmartPointer<vtkPolyData>::New();
+  ground->SetPoints(points);
+  ground->SetPolys(triangles);
+  ground->GetPointData()->SetNormals(normals);
+  return ground;
+}
+
+// How far from centre the scene reaches: the mesh's radius, or the ground's farthest corner.
+double Reach(const double centre[3], double radius, vtkPolyData* ground)
+{
+  if (!ground)
+  {
+    return radius;
+  }
+  double b[6];
+  ground->GetBounds(b);
+  double reach = radius;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    const double x = b[corner & 1] - centre[0], y = b[2] - centre[1],
+                 z = b[4 + (corner >> 1)] - centre[2];
+    reach = std::max(reach, std::sqrt(x * x + y * y + z * z));
+  }
+  return reach;
+}
+
 // Auto-fit: the bounding sphere fills the smaller field of view (as vtkRenderer::ResetCamera,
-// computed here so the CPU path, which has no window, frames the same way); then --camera.
-void FitCamera(vtkCamera* camera, const double centre[3], double radius, const Options& o)
+// computed here so the CPU path, which has no window, frames the same way); then --camera. The
+// clipping range holds everything within reach of the centre (the ground's corners too).
+void FitCamera(
+  vtkCamera* camera, const double centre[3], double radius, double reach, const Options& o)
 {
   camera->SetViewAngle(30.0);
   const double aspect = static_cast<double>(o.Width) / o.Height;
@@ -146,8 +219,8 @@ void FitCamera(vtkCamera* camera, const double centre[3], double radius, const O
   camera->Elevation(o.Elevation);
   camera->OrthogonalizeViewUp();
   camera->Zoom(o.Zoom);
-  camera->SetClippingRange(
-    std::max(distance - 1.5 * radius, 1e-3 * radius), distance + 1.5 * radius);
+  const double margin = std::max(1.5 * radius, 1.05 * reach);
+  camera->SetClippingRange(std::max(distance - margin, 1e-3 * radius), distance + margin);
 }
 
 // Positional scene lights aimed at the centre.
@@ -201,13 +274,20 @@ Scene BuildScene(vtkPolyData* mesh, const Options& o)
   scene.Mesh = mesh;
   scene.Renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkRenderer* renderer = scene.Renderer;
-  AddActor(renderer, mesh, o);
+  AddActor(renderer, mesh, o, 0.8);
+  if (o.Ground)
+  {
+    double bounds[6];
+    mesh->GetBounds(bounds);
+    scene.Ground = MakeGround(bounds);
+    AddActor(renderer, scene.Ground, o, 0.6);
+  }
   renderer->SetAmbient(o.Ambient[0], o.Ambient[1], o.Ambient[2]);
   renderer->SetBackground(0.12, 0.12, 0.14);
   renderer->AutomaticLightCreationOff();
 
   vtkCamera* camera = renderer->GetActiveCamera();
-  FitCamera(camera, centre, radius, o);
+  FitCamera(camera, centre, radius, Reach(centre, radius, scene.Ground), o);
   scene.Lights = o.Lights.empty() ? DefaultRig(camera, centre, radius) : o.Lights;
   AddLights(renderer, scene.Lights, centre);
   // Shadows and AO (both renderers) follow the VTK convention: vtkRenderer::UseShadows.

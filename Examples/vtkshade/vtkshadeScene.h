@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkshade's scene: the mesh's vertex normals, then one actor with a neutral material, the
-// renderer, the auto-fitted camera and the lights (--light, or a default rig scaled to the mesh).
+// vtkshade's scene: the mesh's vertex normals, then one actor with a neutral material (and, with
+// --ground, a grey ground plane under it), the renderer, the auto-fitted camera and the lights
+// (--light, or a default rig scaled to the mesh).
 #ifndef vtkshadeScene_h
 #define vtkshadeScene_h
 
@@ -22,11 +23,15 @@ class CapturingOutputWindow;
 vtkSmartPointer<vtkPolyData> ComputeNormals(
   vtkPolyData* surface, const Options& o, CapturingOutputWindow* log);
 
-/// What is rendered: the renderer (with the actor, the camera and the lights) and the lights it
+/// What is rendered: the renderer (with the actors, the camera and the lights) and the lights it
 /// holds (for the summary line).
 struct Scene
 {
   vtkSmartPointer<vtkPolyData> Mesh;
+  /// --ground: a square of triangles with up normals perpendicular to +y (the view-up before
+  /// --camera), 1% of the mesh box's diagonal below the box, 3x its larger horizontal extent
+  /// wide; a second actor with the mesh's material in a darker grey. Null without --ground.
+  vtkSmartPointer<vtkPolyData> Ground;
   vtkSmartPointer<vtkRenderer> Renderer;
   std::vector<Light> Lights;
 };
