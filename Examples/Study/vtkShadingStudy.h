@@ -59,13 +59,18 @@ struct Row
   std::string Precision;         ///< float (GPU pass), double (CPU reference), double-points
   std::string Readback = "none"; ///< float32, uint8 (GPU pass), float64 (CPU reference)
   long long Triangles = 0;
-  std::string Effects = "none"; ///< none, shadows, shadows+ao
+  std::string Effects = "none"; ///< none, shadows, shadows+ao, ao (the AO sweep)
+  int AOSamples = 0;            ///< AO rays per shading point (0: no AO)
+  long long Rays = 0;           ///< GPU pass: rays of the last frame (all kinds); CPU: 0
+  long long AORays = 0;         ///< GPU pass: AO rays of the last frame
   std::string Reference;        ///< what the error is measured against
   double RMSE = 0, Max = 0, InteriorRMSE = 0, InteriorMax = 0, SilhouetteRMSE = 0,
          SilhouetteMax = 0;
   long InteriorPixels = 0, SilhouettePixels = 0;
   double NormalsMs = 0, BVHMs = 0, RaysMs = 0, DrawMs = 0, FirstFrameMs = 0;
   double TotalMs() const { return this->NormalsMs + this->BVHMs + this->RaysMs + this->DrawMs; }
+  /// One frame with the geometry in place: the rays and the draw.
+  double FrameMs() const { return this->RaysMs + this->DrawMs; }
 };
 
 } // namespace vtkShadingStudy

@@ -76,9 +76,12 @@ StudyPlan PlanFor(StudyMode mode)
     p.BunnySubdivisions = 0;
     p.BunnyDecimated = { 400, 1600 };
     p.Frames = 3;
+    p.AOSweepLevel = 10;
   }
   p.Surfaces = { "sphere", "torus", "ellipsoid" };
   p.AOSamples = 16;
+  p.AOSweep = { 1, 2, 4, 8, 16, 32, 64 };
+  p.AOReferenceSamples = 1024;
   return p;
 }
 

@@ -44,6 +44,9 @@ struct StudyPlan
   int Frames = 0;                        ///< timed frames per GPU configuration
   std::vector<std::string> Surfaces;     ///< the analytic surfaces
   int AOSamples = 16;                    ///< ambient occlusion rays per shading point
+  std::vector<int> AOSweep;              ///< the AO sweep's sample counts (GPU pass)
+  int AOReferenceSamples = 1024;         ///< the AO sweep's reference (same pass and frequency)
+  int AOSweepLevel = 80;                 ///< the falloff level the AO sweep renders
 };
 
 /// The plan of `mode`.

@@ -88,6 +88,8 @@ Frame GpuScene::Render(int frequency, int frames, FrameTimes& times)
   times.DrawMs = median(draw);
   times.RaysMs = median(rays);
   times.BVHMs = this->Pass->GetNumberOfBVHBuilds() > 0 ? this->BuildMs : 0.0;
+  times.Rays = this->Pass->GetNumberOfRaysLastFrame();
+  times.AORays = this->Pass->GetNumberOfAmbientOcclusionRaysLastFrame();
   Frame f;
   f.W = f.H = kImageSize;
   const size_t n = static_cast<size_t>(kImageSize) * kImageSize;
@@ -223,6 +225,16 @@ Frame FromTruth(const TruthImage& t)
   f.RGB = t.RGB;
   f.Coverage = t.Coverage;
   return f;
+}
+
+void SetTimes(Row& r, const FrameTimes& t)
+{
+  r.DrawMs = t.DrawMs;
+  r.FirstFrameMs = t.FirstFrameMs;
+  r.BVHMs = t.BVHMs;
+  r.RaysMs = t.RaysMs;
+  r.Rays = t.Rays;
+  r.AORays = t.AORays;
 }
 
 void SetError(Row& r, const ErrorStats& e)

@@ -43,6 +43,8 @@ struct FrameTimes
   double FirstFrameMs = 0.0; ///< GPU: the untimed warm-up frame
   double BVHMs = 0.0;        ///< the BVH build (GPU: the last one of the current geometry)
   double RaysMs = 0.0;       ///< the rays (GPU: the pass's ray stage, median)
+  long long Rays = 0;        ///< GPU: the rays of the last frame (all kinds)
+  long long AORays = 0;      ///< GPU: the AO rays of the last frame
 };
 
 /// The GPU scene: an offscreen kImageSize x kImageSize window, the pass, one actor per mesh.
@@ -102,6 +104,9 @@ ErrorStats Compare(const Frame& truth, const Frame& test);
 
 /// A truth image as a Frame.
 Frame FromTruth(const TruthImage& t);
+
+/// Copies the times and ray counts of a frame into a row.
+void SetTimes(Row& r, const FrameTimes& t);
 
 /// Copies the error figures into a row.
 void SetError(Row& r, const ErrorStats& e);

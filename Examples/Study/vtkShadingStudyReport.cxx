@@ -54,17 +54,28 @@ bool WritePNG(vtkRenderWindow* win, const std::string& path)
   return w->GetErrorCode() == 0;
 }
 
-// One plot of total time against RMSE (log-log safe: both bounded below) for `rows`.
-vtkPlot* AddSeries(
-  vtkChartXY* chart, int type, const std::vector<const Row*>& rows, const std::string& name)
+/// What a time axis plots: total time (normals + BVH + rays + draw) or one frame (rays + draw).
+using TimeOf = double (*)(const Row&);
+double TotalTime(const Row& r)
+{
+  return r.TotalMs();
+}
+double FrameTime(const Row& r)
+{
+  return r.FrameMs();
+}
+
+// One plot of a time (`time`) against RMSE (log-log safe: both bounded below) for `rows`.
+vtkPlot* AddSeries(vtkChartXY* chart, int type, const std::vector<const Row*>& rows,
+  const std::string& name, TimeOf time)
 {
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x, y;
-  x->SetName("total time (ms)");
+  x->SetName("time (ms)");
   y->SetName(name.c_str());
   for (const Row* r : rows)
   {
-    x->InsertNextValue(std::max(r->TotalMs(), 1e-3));
+    x->InsertNextValue(std::max(time(*r), 1e-3));
     y->InsertNextValue(std::max(r->RMSE, 1e-5));
   }
   table->AddColumn(x);
@@ -74,12 +85,81 @@ vtkPlot* AddSeries(
   return plot;
 }
 
+/// A log-log chart of RMSE against time: one line per frequency (face, vertex, fragment:
+/// `curves`, named `names`), and `extra` (if not empty) as black squares named `extraName`.
+struct ErrorPlot
+{
+  std::string Title, XTitle, YTitle;
+  TimeOf Time = TotalTime;
+  std::vector<const Row*> Curves[3];
+  std::string Names[3];
+  std::vector<const Row*> Extra;
+  std::string ExtraName;
+};
+
+/// The plot's three curves: `curve(frequency)`, named `name(frequency, curve)`.
+template <class CurveOf, class NameOf>
+void SetCurves(ErrorPlot& e, CurveOf curve, NameOf name)
+{
+  const char* freqs[3] = { "face", "vertex", "fragment" };
+  for (int k = 0; k < 3; ++k)
+  {
+    e.Curves[k] = curve(freqs[k]);
+    e.Names[k] = name(freqs[k], e.Curves[k]);
+  }
+}
+
+void WriteErrorPlot(const ErrorPlot& e, const std::string& path)
+{
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetMultiSamples(0);
+  view->GetRenderWindow()->SetSize(900, 600);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(e.Title);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  const unsigned char colors[3][3] = { { 200, 60, 40 }, { 40, 120, 200 }, { 40, 160, 60 } };
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkPlot* line = AddSeries(chart, vtkChart::LINE, e.Curves[k], e.Names[k], e.Time);
+    line->SetColor(colors[k][0], colors[k][1], colors[k][2], 255);
+    line->SetWidth(2.0);
+    if (auto* pts = vtkPlotPoints::SafeDownCast(line))
+    {
+      pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      pts->SetMarkerSize(7.0);
+    }
+  }
+  if (!e.Extra.empty())
+  {
+    vtkPlot* p = AddSeries(chart, vtkChart::POINTS, e.Extra, e.ExtraName, e.Time);
+    p->SetColor(0, 0, 0, 255);
+    if (auto* pts = vtkPlotPoints::SafeDownCast(p))
+    {
+      pts->SetMarkerStyle(vtkPlotPoints::SQUARE);
+      pts->SetMarkerSize(12.0);
+    }
+  }
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  bottom->SetTitle(e.XTitle);
+  bottom->SetLogScale(true);
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  left->SetTitle(e.YTitle);
+  left->SetLogScale(true);
+  view->GetRenderWindow()->Render();
+  WritePNG(view->GetRenderWindow(), path);
+}
+
 std::string CsvHeader()
 {
   return "surface,renderer,frequency,weighting,precision,readback,triangles,effects,reference,rmse,"
          "max_abs,"
          "rmse_interior,max_interior,rmse_silhouette,max_silhouette,interior_px,silhouette_px,"
-         "normals_ms,bvh_ms,rays_ms,draw_ms,total_ms,first_frame_ms";
+         "normals_ms,bvh_ms,rays_ms,draw_ms,total_ms,first_frame_ms,ao_samples,rays,ao_rays";
 }
 
 std::string CsvRow(const Row& r)
@@ -91,7 +171,8 @@ std::string CsvRow(const Row& r)
     << r.Reference << "," << r.RMSE << "," << r.Max << "," << r.InteriorRMSE << "," << r.InteriorMax
     << "," << r.SilhouetteRMSE << "," << r.SilhouetteMax << "," << r.InteriorPixels << ","
     << r.SilhouettePixels << "," << r.NormalsMs << "," << r.BVHMs << "," << r.RaysMs << ","
-    << r.DrawMs << "," << r.TotalMs() << "," << r.FirstFrameMs;
+    << r.DrawMs << "," << r.TotalMs() << "," << r.FirstFrameMs << "," << r.AOSamples << ","
+    << r.Rays << "," << r.AORays;
   return s.str();
 }
 
@@ -99,13 +180,14 @@ std::string MdRow(const Row& r)
 {
   char b[512];
   std::snprintf(b, sizeof(b),
-    "| %s | %s | %s | %s | %s | %s | %lld | %s | %.4f | %.3f | %.4f | %.3f | %.4f | %.3f | %.3f | "
+    "| %s | %s | %s | %s | %s | %s | %lld | %s | %d | %lld | %.4f | %.3f | %.4f | %.3f | %.4f | "
+    "%.3f | %.3f | "
     "%.3f "
     "| %.3f | %.3f | %.3f |\n",
     r.Surface.c_str(), r.Renderer.c_str(), r.Frequency.c_str(), r.Weighting.c_str(),
-    r.Precision.c_str(), r.Readback.c_str(), r.Triangles, r.Effects.c_str(), r.RMSE, r.Max,
-    r.InteriorRMSE, r.InteriorMax, r.SilhouetteRMSE, r.SilhouetteMax, r.NormalsMs, r.BVHMs,
-    r.RaysMs, r.DrawMs, r.TotalMs());
+    r.Precision.c_str(), r.Readback.c_str(), r.Triangles, r.Effects.c_str(), r.AOSamples, r.Rays,
+    r.RMSE, r.Max, r.InteriorRMSE, r.InteriorMax, r.SilhouetteRMSE, r.SilhouetteMax, r.NormalsMs,
+    r.BVHMs, r.RaysMs, r.DrawMs, r.TotalMs());
   return b;
 }
 
@@ -156,6 +238,17 @@ std::string MethodSection(const ReportInfo& info)
      << info.AOSamples
      << " AO rays per shading point, length 1) are compared with the CPU Fragment shadows+ao "
         "image of the finest level (its own row is therefore 0 by construction).\n"
+     << "- AO sweep (`effects` = ao, `ao_samples` = 1 to 64): the GPU pass with AO alone (no "
+        "shadows; default AO length, a tenth of the scene's diagonal) on the falloff level of "
+     << info.AOSweepTriangles
+     << " triangles at each frequency, against the same pass at the same "
+        "frequency with "
+     << info.AOReferenceSamples
+     << " AO samples (read back in float like every GPU row). `rays` = "
+        "GetNumberOfRaysLastFrame() (primary + shadow + AO) of the last frame. The verdict's AO "
+        "line names, per frequency, the smallest sample count whose RMSE is within "
+     << Fmt("%.0f", kAOFactor)
+     << "x of the RMSE at the sweep's largest count, with its frame time (rays + draw).\n"
      << "- Time: normals_ms = vtkVertexNormals (fresh filter, median of 3; 0 for Face, which uses "
         "face normals); bvh_ms = Embree scene build (ReferenceRenderer::SetScene; for the GPU "
         "pass its GetLastBVHBuildTime() when the geometry was built); rays_ms = "
@@ -228,32 +321,14 @@ void WriteFigure8(
 
 void WritePlot(const std::vector<Row>& rows, const std::string& path)
 {
-  vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetMultiSamples(0);
-  view->GetRenderWindow()->SetSize(900, 600);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle("Sphere: error against time (GPU pass, llvmpipe, 256x256)");
-  chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  const unsigned char colors[3][3] = { { 200, 60, 40 }, { 40, 120, 200 }, { 40, 160, 60 } };
-  int k = 0;
-  for (const char* f : { "face", "vertex", "fragment" })
-  {
-    vtkPlot* line = AddSeries(chart, vtkChart::LINE, Curve(rows, "sphere", f, WeightingFor(f)),
-      std::string(f) + " (" + WeightingFor(f) + ")");
-    line->SetColor(colors[k][0], colors[k][1], colors[k][2], 255);
-    line->SetWidth(2.0);
-    if (auto* pts = vtkPlotPoints::SafeDownCast(line))
-    {
-      pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-      pts->SetMarkerSize(7.0);
-    }
-    ++k;
-  }
+  ErrorPlot e;
+  e.Title = "Sphere: error against time (GPU pass, llvmpipe, 256x256)";
+  e.XTitle = "total time per configuration (normals + BVH + rays + draw), ms, log";
+  e.YTitle = "RMSE against the analytic truth ([0,1] radiance), log";
+  SetCurves(
+    e, [&](const std::string& f) { return Curve(rows, "sphere", f, WeightingFor(f)); },
+    [](const std::string& f, const std::vector<const Row*>&)
+    { return f + " (" + WeightingFor(f) + ")"; });
   std::vector<const Row*> all;
   for (const Row& r : rows)
   {
@@ -263,22 +338,27 @@ void WritePlot(const std::vector<Row>& rows, const std::string& path)
       all.push_back(&r);
     }
   }
-  vtkPlot* p = AddSeries(
-    chart, vtkChart::POINTS, Pareto(all), "Pareto front (every GPU sphere configuration)");
-  p->SetColor(0, 0, 0, 255);
-  if (auto* pts = vtkPlotPoints::SafeDownCast(p))
-  {
-    pts->SetMarkerStyle(vtkPlotPoints::SQUARE);
-    pts->SetMarkerSize(12.0);
-  }
-  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  bottom->SetTitle("total time per configuration (normals + BVH + rays + draw), ms, log");
-  bottom->SetLogScale(true);
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  left->SetTitle("RMSE against the analytic truth ([0,1] radiance), log");
-  left->SetLogScale(true);
-  view->GetRenderWindow()->Render();
-  WritePNG(view->GetRenderWindow(), path);
+  e.Extra = Pareto(all);
+  e.ExtraName = "Pareto front (every GPU sphere configuration)";
+  WriteErrorPlot(e, path);
+}
+
+void WriteAOPlot(const std::vector<Row>& rows, const std::string& path)
+{
+  ErrorPlot e;
+  e.Title = "Falloff scene: AO error against frame time (GPU pass, llvmpipe, 256x256)";
+  e.XTitle = "frame time (rays + draw), ms, log";
+  e.YTitle = "RMSE against the same pass with the reference AO samples, log";
+  e.Time = FrameTime;
+  SetCurves(
+    e, [&](const std::string& f) { return AOSweep(rows, f); },
+    [](const std::string& f, const std::vector<const Row*>& c)
+    {
+      return c.empty() ? f
+                       : f + ", AO samples " + std::to_string(c.front()->AOSamples) + " to " +
+          std::to_string(c.back()->AOSamples);
+    });
+  WriteErrorPlot(e, path);
 }
 
 void WriteCsv(const std::vector<Row>& rows, const std::string& path)
@@ -315,18 +395,21 @@ void WriteReport(const std::vector<Row>& rows, const ReportInfo& info, const std
      << MethodSection(info) << info.NormalsReport << "\n"
      << "# Shading: error against the truth and time\n\n"
      << "| surface | renderer | freq | weighting | precision | readback | triangles | effects | "
-        "RMSE | max | "
+        "ao_samples | rays | RMSE | max | "
         "RMSE int | max int | RMSE sil | max sil | normals ms | BVH ms | rays ms | draw ms | "
         "total ms |\n"
-     << "|---|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+     << "|---|---|---|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|-"
+        "--:|---:|"
         "\n";
   for (const Row& r : rows)
   {
     md << MdRow(r);
   }
-  md << "\nThe same figures, with pixel counts and first-frame times, are in `results.csv`. "
-        "`figure8.png`: Face / Vertex / Fragment on the sphere at the three coarsest levels. "
-        "`error_vs_time.png`: RMSE against total time on the sphere.\n";
+  md
+    << "\nThe same figures, with pixel counts and first-frame times, are in `results.csv`. "
+       "`figure8.png`: Face / Vertex / Fragment on the sphere at the three coarsest levels. "
+       "`error_vs_time.png`: RMSE against total time on the sphere. `ao_error_vs_time.png`: the AO "
+       "sweep's RMSE against frame time.\n";
   std::ofstream(path) << md.str();
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * What vtkshading-study writes from the shading study's rows: results.csv, report.md (with the
- * verdict of vtkShadingStudyVerdict.h and part 1's normals report), figure8.png and
- * error_vs_time.png.
+ * verdict of vtkShadingStudyVerdict.h and part 1's normals report), figure8.png,
+ * error_vs_time.png and ao_error_vs_time.png.
  */
 #ifndef vtkShadingStudyReport_h
 #define vtkShadingStudyReport_h
@@ -24,6 +24,10 @@ void WriteFigure8(
 /// weighting), and the Pareto front of every sphere configuration.
 void WritePlot(const std::vector<Row>& rows, const std::string& path);
 
+/// ao_error_vs_time.png: the AO sweep's RMSE against frame time (rays + draw), log-log, one
+/// curve per frequency.
+void WriteAOPlot(const std::vector<Row>& rows, const std::string& path);
+
 /// results.csv: a header line, then one line per row.
 void WriteCsv(const std::vector<Row>& rows, const std::string& path);
 
@@ -31,15 +35,17 @@ void WriteCsv(const std::vector<Row>& rows, const std::string& path);
 struct ReportInfo
 {
   StudyMode Mode = StudyMode::Quick;
-  double WallS = 0.0;        ///< the study's wall time so far (s)
-  std::string GLRenderer;    ///< the OpenGL renderer string
-  double TruthMs = 0.0;      ///< the analytic surfaces' truth images (ms)
-  int BunnySubdivisions = 0; ///< the finest bunny row's Loop subdivisions (the reference: + 1)
-  int AOSamples = 0;         ///< AO rays per shading point
-  int Frames = 0;            ///< timed frames per GPU configuration
-  std::string Verdict;       ///< Verdict()
-  std::string Convergence;   ///< ConvergenceTable()
-  std::string NormalsReport; ///< part 1's Markdown (RunNormalsStudy)
+  double WallS = 0.0;             ///< the study's wall time so far (s)
+  std::string GLRenderer;         ///< the OpenGL renderer string
+  double TruthMs = 0.0;           ///< the analytic surfaces' truth images (ms)
+  int BunnySubdivisions = 0;      ///< the finest bunny row's Loop subdivisions (the reference: + 1)
+  int AOSamples = 0;              ///< AO rays per shading point
+  int AOReferenceSamples = 0;     ///< the AO sweep's reference samples
+  long long AOSweepTriangles = 0; ///< the AO sweep's level
+  int Frames = 0;                 ///< timed frames per GPU configuration
+  std::string Verdict;            ///< Verdict()
+  std::string Convergence;        ///< ConvergenceTable()
+  std::string NormalsReport;      ///< part 1's Markdown (RunNormalsStudy)
 };
 
 /// report.md: environment, verdict, method, the normals report and the table of the rows.

@@ -65,7 +65,8 @@ std::vector<vtkPolyData*> Raw(const MeshList& m)
 }
 
 /// Plans every configuration for the progress line (9 per GPU level: Face, and Vertex and
-/// Fragment with 4 weightings; 9 per falloff level and renderer: 3 frequencies x 3 effects).
+/// Fragment with 4 weightings; 9 per falloff level and renderer: 3 frequencies x 3 effects; the
+/// AO sweep: 3 frequencies x its sample counts).
 void PlanProgress(Study& study, long long bunnyTris)
 {
   const StudyPlan& plan = study.Plan;
@@ -93,6 +94,8 @@ void PlanProgress(Study& study, long long bunnyTris)
     study.Bar.Plan(static_cast<long long>(n) * n * 3 / 2, false, 9);
     study.Bar.Plan(static_cast<long long>(n) * n * 3 / 2, true, 9);
   }
+  const long long sweepTris = static_cast<long long>(plan.AOSweepLevel) * plan.AOSweepLevel * 3 / 2;
+  study.Bar.Plan(sweepTris, false, 3 * static_cast<int>(plan.AOSweep.size()));
   for (int n : plan.Levels)
   {
     study.Bar.Plan(static_cast<long long>(n) * n, true, 1);
@@ -152,6 +155,18 @@ void RunBunny(Study& study, vtkPolyData* bunny)
   }
 }
 
+/// A falloff row's scene fields at frequency `f` (area-weighted normals but for Face).
+Row FalloffRow(int f, long long tris, double normalsMs)
+{
+  Row r;
+  r.Surface = "falloff";
+  r.Frequency = FrequencyName(f);
+  r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
+  r.Triangles = tris;
+  r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
+  return r;
+}
+
 /// What the falloff rows are compared with, by effect (none, shadows, shadows+ao).
 struct FalloffTruths
 {
@@ -186,30 +201,68 @@ void RunFalloffLevel(
       }
       for (int f : Frequencies())
       {
-        Row r;
-        r.Surface = "falloff";
+        Row r = FalloffRow(f, tris, normalsMs);
         r.Renderer = gpu ? "gpu-pass" : "cpu-reference";
-        r.Frequency = FrequencyName(f);
-        r.Weighting = f == vtkBlinnPhongPass::FACE ? "face" : "area";
         r.Precision = gpu ? "float" : "double";
-        r.Triangles = tris;
         r.Effects = effect == 0 ? "none" : (effect == 1 ? "shadows" : "shadows+ao");
         r.Reference = effect == 2 ? truths.AOName : (effect == 1 ? "analytic-shadows" : "analytic");
-        r.NormalsMs = f == vtkBlinnPhongPass::FACE ? 0.0 : normalsMs;
         FrameTimes t;
         const Frame fr = gpu
           ? study.Gpu.Render(f, study.Plan.Frames, t)
           : RenderReference(spec, meshes, { f, effect > 0, effect == 2 ? aoSamples : 0 }, t);
-        r.DrawMs = t.DrawMs;
-        r.FirstFrameMs = t.FirstFrameMs;
-        r.BVHMs = t.BVHMs;
-        r.RaysMs = t.RaysMs;
+        SetTimes(r, t);
         r.Readback = fr.Readback;
+        r.AOSamples = effect == 2 ? aoSamples : 0;
         SetError(
           r, Compare(effect == 0 ? truths.Plain : (effect == 1 ? truths.Shadows : truths.AO), fr));
         study.Rows.push_back(r);
         study.Bar.Done(r);
       }
+    }
+  }
+  study.Gpu.SetEffects(false, 0);
+}
+
+/// The AO sweep: the GPU pass with AO alone (no shadows) at each of the plan's sample counts and
+/// every frequency, on the falloff level plan.AOSweepLevel, against the same pass and frequency
+/// with plan.AOReferenceSamples samples (effects "ao").
+void RunAOSweep(Study& study, const SceneSpec& spec)
+{
+  const StudyPlan& plan = study.Plan;
+  MeshList level = FalloffMeshes(plan.AOSweepLevel);
+  long long tris = 0;
+  double normalsMs = 0.0;
+  for (auto& pd : level)
+  {
+    tris += pd->GetNumberOfPolys();
+    double ms = 0.0;
+    pd = WithNormals(pd, vtkVertexNormals::AREA, &ms, 3);
+    normalsMs += ms;
+  }
+  study.Gpu.SetMeshes(Raw(level), spec.Materials);
+  for (int f : Frequencies())
+  {
+    FrameTimes unused;
+    study.Gpu.SetEffects(false, plan.AOReferenceSamples);
+    const Frame reference = study.Gpu.Render(f, 0, unused);
+    const std::string refName = std::string("gpu-") + FrequencyName(f) + "-ao" +
+      std::to_string(plan.AOReferenceSamples) + "-" + std::to_string(tris);
+    for (int n : plan.AOSweep)
+    {
+      study.Gpu.SetEffects(false, n);
+      Row r = FalloffRow(f, tris, normalsMs);
+      r.Renderer = "gpu-pass";
+      r.Precision = "float";
+      r.Effects = "ao";
+      r.AOSamples = n;
+      r.Reference = refName;
+      FrameTimes t;
+      const Frame fr = study.Gpu.Render(f, plan.Frames, t);
+      SetTimes(r, t);
+      r.Readback = fr.Readback;
+      SetError(r, Compare(reference, fr));
+      study.Rows.push_back(r);
+      study.Bar.Done(r);
     }
   }
   study.Gpu.SetEffects(false, 0);
@@ -248,6 +301,7 @@ void RunFalloff(Study& study)
   {
     RunFalloffLevel(study, spec, level, truths);
   }
+  RunAOSweep(study, spec);
 }
 
 /// Float against double on the sphere at Fragment frequency: the CPU reference (double) and the

@@ -45,6 +45,22 @@ std::vector<const Row*> Curve(const std::vector<Row>& rows, const std::string& s
   return c;
 }
 
+std::vector<const Row*> AOSweep(const std::vector<Row>& rows, const std::string& frequency)
+{
+  std::vector<const Row*> c;
+  for (const Row& r : rows)
+  {
+    if (r.Surface == "falloff" && r.Renderer == "gpu-pass" && r.Effects == "ao" &&
+      r.Frequency == frequency)
+    {
+      c.push_back(&r);
+    }
+  }
+  std::sort(
+    c.begin(), c.end(), [](const Row* a, const Row* b) { return a->AOSamples < b->AOSamples; });
+  return c;
+}
+
 std::vector<const Row*> Pareto(std::vector<const Row*> rows)
 {
   std::sort(rows.begin(), rows.end(),
@@ -291,6 +307,37 @@ void PrecisionLine(std::ostringstream& v, const std::vector<Row>& rows)
   }
 }
 
+/// The AO sweep, per frequency: the smallest sample count within kAOFactor of the RMSE at the
+/// largest count, its RMSE and frame time.
+void AOLines(std::ostringstream& v, const std::vector<Row>& rows)
+{
+  for (const char* f : { "face", "vertex", "fragment" })
+  {
+    const std::vector<const Row*> c = AOSweep(rows, f);
+    if (c.size() < 2)
+    {
+      continue;
+    }
+    const Row* last = c.back();
+    const Row* pick = last;
+    for (const Row* r : c)
+    {
+      if (r->RMSE <= kAOFactor * last->RMSE)
+      {
+        pick = r;
+        break;
+      }
+    }
+    v << "- AO sweep (GPU pass, " << f << ", " << pick->Triangles << " triangles, against "
+      << pick->Reference << "): AO at " << pick->AOSamples << " samples reaches RMSE "
+      << Fmt("%.5f", pick->RMSE) << " for " << Fmt("%.1f", pick->FrameMs()) << " ms a frame ("
+      << Fmt("%.1f", pick->RaysMs) << " ms of " << pick->AORays << " AO rays); " << last->AOSamples
+      << " samples: RMSE " << Fmt("%.5f", last->RMSE) << " for " << Fmt("%.1f", last->FrameMs())
+      << " ms; 1 sample: RMSE " << Fmt("%.5f", c.front()->RMSE) << " for "
+      << Fmt("%.1f", c.front()->FrameMs()) << " ms.\n";
+  }
+}
+
 /// Shadows and AO (falloff scene, GPU pass and CPU reference, Fragment, finest level).
 void FalloffLines(std::ostringstream& v, const std::vector<Row>& rows)
 {
@@ -313,8 +360,10 @@ void FalloffLines(std::ostringstream& v, const std::vector<Row>& rows)
       << Fmt("%.1f", g[1]->DrawMs) << " ms draw + " << Fmt("%.1f", g[1]->RaysMs)
       << " ms of rays (BVH " << Fmt("%.1f", g[1]->BVHMs) << " ms, once), RMSE "
       << Fmt("%.5f", g[1]->RMSE) << " (interior " << Fmt("%.5f", g[1]->InteriorRMSE)
-      << ") against the exact shadows; with shadows and AO " << Fmt("%.1f", g[2]->DrawMs) << " + "
-      << Fmt("%.1f", g[2]->RaysMs) << " ms.\n";
+      << ") against the exact shadows, " << g[1]->Rays << " rays a frame (primary + shadow); with "
+      << "shadows and AO (" << g[2]->AOSamples << " samples) " << Fmt("%.1f", g[2]->DrawMs) << " + "
+      << Fmt("%.1f", g[2]->RaysMs) << " ms, " << g[2]->Rays << " rays a frame (" << g[2]->AORays
+      << " AO).\n";
   }
   if (e[0] && e[1] && e[2])
   {
@@ -386,6 +435,7 @@ std::string Verdict(const std::vector<Row>& rows, const std::vector<std::string>
   WeightingLines(v, rows, surfaces);
   PrecisionLine(v, rows);
   FalloffLines(v, rows);
+  AOLines(v, rows);
   return v.str();
 }
 

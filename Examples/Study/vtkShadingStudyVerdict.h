@@ -23,6 +23,13 @@ const Row* Find(const std::vector<Row>& rows, const std::string& surface,
 std::vector<const Row*> Curve(const std::vector<Row>& rows, const std::string& surface,
   const std::string& frequency, const std::string& weighting);
 
+/// The AO sweep's rows (GPU pass, falloff scene, effects "ao") of a frequency, by sample count.
+std::vector<const Row*> AOSweep(const std::vector<Row>& rows, const std::string& frequency);
+
+/// The verdict's AO sample count: the smallest whose RMSE is within this factor of the RMSE at
+/// the sweep's largest count.
+constexpr double kAOFactor = 2.0;
+
 /// Non-dominated rows (no other row is both faster and more accurate), by time.
 std::vector<const Row*> Pareto(std::vector<const Row*> rows);
 

@@ -11,10 +11,12 @@
  * (error against the exact truth image of vtkShadingStudyTruth.h) and on the bunny (error against
  * the Fragment image of its finest Loop subdivision); the falloff scene (a sphere on a plane
  * under a near point light) with and without shadows and ambient occlusion on the CPU reference
- * renderer; float (GPU) against double (CPU reference, and normals from double points).
+ * renderer, and an AO sweep (1 to 64 samples on the GPU pass against 1024); float (GPU)
+ * against double (CPU reference, and normals from double points).
  *
- * Writes DIR/report.md, DIR/results.csv, DIR/figure8.png, DIR/error_vs_time.png and
- * DIR/normals_accuracy.md/csv, and prints DIR last. Progress goes to stderr.
+ * Writes DIR/report.md, DIR/results.csv, DIR/figure8.png, DIR/error_vs_time.png,
+ * DIR/ao_error_vs_time.png and DIR/normals_accuracy.md/csv, and prints DIR last. Progress goes
+ * to stderr.
  * Usage: vtkshading-study [--out DIR] [--full | --smoke]
  *
  * The parts, one file each: the command line and the modes' plans (vtkShadingStudyArguments),
@@ -78,6 +80,7 @@ int main(int argc, char* argv[])
     plan.Levels.begin(), plan.Levels.begin() + std::min<size_t>(3, plan.Levels.size()));
   WriteFigure8(study->Rows, figLevels, out + "/figure8.png");
   WritePlot(study->Rows, out + "/error_vs_time.png");
+  WriteAOPlot(study->Rows, out + "/ao_error_vs_time.png");
   WriteCsv(study->Rows, out + "/results.csv");
 
   info.Mode = options.Mode;
@@ -86,6 +89,11 @@ int main(int argc, char* argv[])
   info.TruthMs = study->TruthMs;
   info.BunnySubdivisions = plan.BunnySubdivisions;
   info.AOSamples = plan.AOSamples;
+  info.AOReferenceSamples = plan.AOReferenceSamples;
+  for (const Row& r : study->Rows)
+  {
+    info.AOSweepTriangles = r.Effects == "ao" ? r.Triangles : info.AOSweepTriangles;
+  }
   info.Frames = plan.Frames;
   info.Verdict = Verdict(study->Rows, plan.Surfaces);
   info.Convergence = ConvergenceTable(study->Rows, plan.Surfaces);

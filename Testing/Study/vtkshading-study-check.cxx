@@ -6,11 +6,14 @@
  *   fields, `readback` float32 on GPU rows and float64 on CPU reference rows, finite numbers in
  * range, total_ms the sum of its parts), every frequency x weighting on every surface at three
  * levels or more, the falloff scene's effects, and the error (RMSE) of each analytic surface
- * falling strictly as tessellation rises for every frequency and weighting;
+ * falling strictly as tessellation rises for every frequency and weighting; `ao_samples` (0
+ * without AO), and the AO sweep (effects "ao", 1 to 64 samples at every frequency) with its RMSE
+ * at 64 samples below its RMSE at 1;
  * - report.md: the environment (OpenGL renderer, CPU), the verdict, the convergence slopes, the
  *   float-vs-double gap, one table row per CSV row;
  * - figure8.png: a readable PNG of 3 x N square tiles, each showing a shaded sphere;
- * - error_vs_time.png: a readable PNG chart (several colours on a white background);
+ * - error_vs_time.png and ao_error_vs_time.png: readable PNG charts (several colours on a white
+ *   background);
  * - normals_accuracy.md/csv: present and not empty.
  * Prints every failure and exits non-zero if there is any.
  */
@@ -110,21 +113,48 @@ const unsigned char* Px(const Png& p, int i, int j)
   return static_cast<unsigned char*>(p.Image->GetScalarPointer(i, j, 0));
 }
 
-void CheckCsv(const std::string& dir, size_t& rowsOut)
+/// The AO sweep: 1 to 64 samples at every frequency, the RMSE at 64 below the RMSE at 1.
+void CheckAOSweep(const std::map<std::string, std::map<int, double>>& sweep)
 {
-  std::ifstream in(dir + "/results.csv");
-  std::string line;
-  if (!std::getline(in, line))
+  for (const char* f : { "face", "vertex", "fragment" })
   {
-    Fail("results.csv missing or empty");
-    return;
+    const auto it = sweep.find(f);
+    for (int n : { 1, 2, 4, 8, 16, 32, 64 })
+    {
+      if (it == sweep.end() || !it->second.count(n))
+      {
+        Fail(std::string("AO sweep: no ") + f + " row at " + std::to_string(n) + " samples");
+      }
+    }
+    if (it != sweep.end() && it->second.count(1) && it->second.count(64) &&
+      !(it->second.at(64) < it->second.at(1)))
+    {
+      Fail(std::string("AO sweep ") + f + ": RMSE " + std::to_string(it->second.at(64)) +
+        " at 64 samples is not below " + std::to_string(it->second.at(1)) + " at 1");
+    }
   }
-  const std::vector<std::string> header = Split(line);
+}
+
+// (surface, renderer, frequency, weighting, precision, effects) -> (triangles, rmse)
+using Key =
+  std::tuple<std::string, std::string, std::string, std::string, std::string, std::string>;
+
+/// What CheckCsv gathers from the rows.
+struct CsvState
+{
+  std::map<Key, std::map<long long, double>> Curves;
+  std::set<std::string> FalloffEffects;                 ///< of the CPU reference's falloff rows
+  std::map<std::string, std::map<int, double>> AOSweep; ///< frequency -> AO samples -> rmse
+};
+
+/// Maps the header's columns; fails (and returns false) where a required one is missing.
+bool ReadHeader(const std::vector<std::string>& header, std::map<std::string, size_t>& col)
+{
   const std::vector<std::string> required = { "surface", "renderer", "frequency", "weighting",
     "precision", "readback", "triangles", "effects", "reference", "rmse", "max_abs",
     "rmse_interior", "max_interior", "rmse_silhouette", "max_silhouette", "interior_px",
-    "silhouette_px", "normals_ms", "bvh_ms", "rays_ms", "draw_ms", "total_ms" };
-  std::map<std::string, size_t> col;
+    "silhouette_px", "normals_ms", "bvh_ms", "rays_ms", "draw_ms", "total_ms", "ao_samples", "rays",
+    "ao_rays" };
   for (size_t k = 0; k < header.size(); ++k)
   {
     col[header[k]] = k;
@@ -136,20 +166,91 @@ void CheckCsv(const std::string& dir, size_t& rowsOut)
       Fail("results.csv has no column '" + c + "'");
     }
   }
-  if (Failures)
+  return Failures == 0;
+}
+
+/// The configurations every study has and the falling error of the analytic surfaces; returns
+/// the number of falling curves checked.
+int CheckCoverage(const CsvState& state)
+{
+  const std::map<Key, std::map<long long, double>>& curves = state.Curves;
+  const std::set<std::string> analytic = { "sphere", "torus", "ellipsoid" };
+  // Every frequency x weighting on every surface at >= 3 levels (GPU, float, no effects).
+  for (const char* s : { "sphere", "torus", "ellipsoid", "bunny" })
+  {
+    for (const char* fq : { "face", "vertex", "fragment" })
+    {
+      for (const char* w : { "uniform", "area", "angle", "max" })
+      {
+        const std::string wt = std::string(fq) == "face" ? "face" : w;
+        const auto it = curves.find(Key(s, "gpu-pass", fq, wt, "float", "none"));
+        if (it == curves.end() || it->second.size() < 3)
+        {
+          Fail(std::string(s) + " " + fq + "/" + wt + ": fewer than 3 tessellation levels");
+        }
+      }
+    }
+  }
+  for (const char* e : { "none", "shadows", "shadows+ao" })
+  {
+    if (!state.FalloffEffects.count(e))
+    {
+      Fail(std::string("falloff scene: no CPU reference rows with effects ") + e);
+    }
+  }
+  CheckAOSweep(state.AOSweep);
+  // The error falls as tessellation rises, for each analytic surface and frequency.
+  int checked = 0;
+  for (const auto& c : curves)
+  {
+    if (!analytic.count(std::get<0>(c.first)) || std::get<1>(c.first) != "gpu-pass" ||
+      std::get<4>(c.first) != "float" || c.second.size() < 2)
+    {
+      continue;
+    }
+    ++checked;
+    double previous = 2.0;
+    long long previousTris = 0;
+    for (const auto& level : c.second)
+    {
+      if (!(level.second < previous))
+      {
+        Fail(std::get<0>(c.first) + " " + std::get<2>(c.first) + "/" + std::get<3>(c.first) +
+          ": RMSE " + std::to_string(level.second) + " at " + std::to_string(level.first) +
+          " triangles is not below " + std::to_string(previous) + " at " +
+          std::to_string(previousTris));
+      }
+      previous = level.second;
+      previousTris = level.first;
+    }
+  }
+  if (checked < 27)
+  {
+    Fail("only " + std::to_string(checked) + " analytic error curves to check (27 expected)");
+  }
+  return checked;
+}
+
+void CheckCsv(const std::string& dir, size_t& rowsOut)
+{
+  std::ifstream in(dir + "/results.csv");
+  std::string line;
+  if (!std::getline(in, line))
+  {
+    Fail("results.csv missing or empty");
+    return;
+  }
+  const std::vector<std::string> header = Split(line);
+  std::map<std::string, size_t> col;
+  if (!ReadHeader(header, col))
   {
     return;
   }
   const std::set<std::string> renderers = { "gpu-pass", "cpu-reference" };
   const std::set<std::string> frequencies = { "face", "vertex", "fragment" };
   const std::set<std::string> weightings = { "face", "uniform", "area", "angle", "max" };
-  const std::set<std::string> effects = { "none", "shadows", "shadows+ao" };
-  const std::set<std::string> analytic = { "sphere", "torus", "ellipsoid" };
-  // (surface, renderer, frequency, weighting, precision, effects) -> (triangles, rmse)
-  using Key =
-    std::tuple<std::string, std::string, std::string, std::string, std::string, std::string>;
-  std::map<Key, std::map<long long, double>> curves;
-  std::set<std::string> falloffEffects;
+  const std::set<std::string> effects = { "none", "shadows", "shadows+ao", "ao" };
+  CsvState state;
   size_t rows = 0;
   int lineNo = 1;
   while (std::getline(in, line))
@@ -223,66 +324,31 @@ void CheckCsv(const std::string& dir, size_t& rowsOut)
     {
       Fail(where + ": a CPU row without ray time");
     }
+    const double ao = num("ao_samples", 0.0, 1e6);
+    num("rays", 0.0, 1e12);
+    const double aoRays = num("ao_rays", 0.0, 1e12);
+    const bool withAO = get("effects") == "ao" || get("effects") == "shadows+ao";
+    if (withAO != (ao > 0.0))
+    {
+      Fail(where + ": ao_samples " + get("ao_samples") + " with effects " + get("effects"));
+    }
+    if (get("effects") == "ao" && get("surface") == "falloff" && get("renderer") == "gpu-pass")
+    {
+      state.AOSweep[get("frequency")][static_cast<int>(ao)] = rmse;
+      if (!(aoRays > 0.0))
+      {
+        Fail(where + ": an AO sweep row without AO rays");
+      }
+    }
     if (get("surface") == "falloff" && get("renderer") == "cpu-reference")
     {
-      falloffEffects.insert(get("effects"));
+      state.FalloffEffects.insert(get("effects"));
     }
-    curves[Key(get("surface"), get("renderer"), get("frequency"), get("weighting"),
+    state.Curves[Key(get("surface"), get("renderer"), get("frequency"), get("weighting"),
       get("precision"), get("effects"))][static_cast<long long>(tris)] = rmse;
   }
   rowsOut = rows;
-  // Every frequency x weighting on every surface at >= 3 levels (GPU, float, no effects).
-  for (const char* s : { "sphere", "torus", "ellipsoid", "bunny" })
-  {
-    for (const char* fq : { "face", "vertex", "fragment" })
-    {
-      for (const char* w : { "uniform", "area", "angle", "max" })
-      {
-        const std::string wt = std::string(fq) == "face" ? "face" : w;
-        const auto it = curves.find(Key(s, "gpu-pass", fq, wt, "float", "none"));
-        if (it == curves.end() || it->second.size() < 3)
-        {
-          Fail(std::string(s) + " " + fq + "/" + wt + ": fewer than 3 tessellation levels");
-        }
-      }
-    }
-  }
-  for (const char* e : { "none", "shadows", "shadows+ao" })
-  {
-    if (!falloffEffects.count(e))
-    {
-      Fail(std::string("falloff scene: no CPU reference rows with effects ") + e);
-    }
-  }
-  // The error falls as tessellation rises, for each analytic surface and frequency.
-  int checked = 0;
-  for (const auto& c : curves)
-  {
-    if (!analytic.count(std::get<0>(c.first)) || std::get<1>(c.first) != "gpu-pass" ||
-      std::get<4>(c.first) != "float" || c.second.size() < 2)
-    {
-      continue;
-    }
-    ++checked;
-    double previous = 2.0;
-    long long previousTris = 0;
-    for (const auto& level : c.second)
-    {
-      if (!(level.second < previous))
-      {
-        Fail(std::get<0>(c.first) + " " + std::get<2>(c.first) + "/" + std::get<3>(c.first) +
-          ": RMSE " + std::to_string(level.second) + " at " + std::to_string(level.first) +
-          " triangles is not below " + std::to_string(previous) + " at " +
-          std::to_string(previousTris));
-      }
-      previous = level.second;
-      previousTris = level.first;
-    }
-  }
-  if (checked < 27)
-  {
-    Fail("only " + std::to_string(checked) + " analytic error curves to check (27 expected)");
-  }
+  const int checked = CheckCoverage(state);
   std::printf("results.csv: %zu rows, %d falling error curves checked\n", rows, checked);
 }
 
@@ -312,6 +378,10 @@ void CheckReport(const std::string& dir, size_t csvRows)
   if (v != std::string::npos)
   {
     const std::string verdict = md.substr(v, md.find("## Method", v) - v);
+    if (verdict.find("AO at ") == std::string::npos)
+    {
+      Fail("report.md: the verdict has no AO sweep line");
+    }
     if (verdict.find("reaches") == std::string::npos ||
       verdict.find("% of its time") == std::string::npos &&
         verdict.find("never reaches") == std::string::npos)
@@ -379,16 +449,16 @@ void CheckFigure8(const std::string& dir)
   }
 }
 
-void CheckPlot(const std::string& dir)
+void CheckPlot(const std::string& dir, const std::string& name)
 {
   Png p;
-  if (!ReadPng(dir + "/error_vs_time.png", p))
+  if (!ReadPng(dir + "/" + name, p))
   {
     return;
   }
   if (p.W < 400 || p.H < 300)
   {
-    Fail("error_vs_time.png is too small");
+    Fail(name + " is too small");
     return;
   }
   long white = 0;
@@ -404,7 +474,7 @@ void CheckPlot(const std::string& dir)
   }
   if (white < static_cast<long>(p.W) * p.H / 2 || colours.size() < 6)
   {
-    Fail("error_vs_time.png does not look like a chart on white");
+    Fail(name + " does not look like a chart on white");
   }
 }
 }
@@ -421,7 +491,8 @@ int main(int argc, char* argv[])
   CheckCsv(dir, rows);
   CheckReport(dir, rows);
   CheckFigure8(dir);
-  CheckPlot(dir);
+  CheckPlot(dir, "error_vs_time.png");
+  CheckPlot(dir, "ao_error_vs_time.png");
   for (const char* f : { "normals_accuracy.md", "normals_accuracy.csv" })
   {
     if (Slurp(dir + "/" + f).size() < 100)
