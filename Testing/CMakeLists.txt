@@ -85,6 +85,9 @@ if (NOT VTKSHADING_SANITIZE AND VTKSHADING_WRAP_PYTHON)
   set_tests_properties(InstalledPackage PROPERTIES LABELS "install" TIMEOUT 900)
 endif ()
 
+# Fuzz harnesses (Fuzz/CMakeLists.txt): corpus replay tests always, libFuzzer with VTKSHADING_LIBFUZZER.
+add_subdirectory(Fuzz)
+
 if (VTKSHADING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()
