@@ -50,6 +50,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
     vtkBlinnPhongShaderBuilder.cxx
+    vtkBlinnPhongVisibilityCache.cxx
     vtkBlinnPhongVisibilityStage.cxx
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
@@ -59,6 +60,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongLightUniforms.h
     vtkBlinnPhongMapperAccess.h
     vtkBlinnPhongShaderBuilder.h
+    vtkBlinnPhongVisibilityCache.h
     vtkBlinnPhongVisibilityStage.h
     ${_vtkshading_glsl_headers})
 vtk_module_link(vtkShading::Rendering PRIVATE vtkShadingRenderingCore)

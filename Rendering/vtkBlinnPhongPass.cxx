@@ -73,6 +73,13 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AmbientOcclusionDistance: " << this->AmbientOcclusionDistance << "\n";
   os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
   os << indent << "NumberOfRaysLastFrame: " << this->NumberOfRaysLastFrame << "\n";
+  os << indent << "UseVisibilityCache: " << this->UseVisibilityCache << "\n";
+  os << indent
+     << "NumberOfCachedShadingPointsLastFrame: " << this->NumberOfCachedShadingPointsLastFrame
+     << "\n";
+  os << indent << "CacheMemory: " << this->GetCacheMemory() << " bytes (at most "
+     << this->MaximumCacheMemory << ")\n";
+  os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }
@@ -147,6 +154,34 @@ void vtkBlinnPhongPass::SetAmbientOcclusionDistance(double d)
   vtkShadingSettings::Set(this,
     vtkShadingSettings::ValidFinite(this, "AmbientOcclusionDistance", d),
     this->AmbientOcclusionDistance, d);
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetMaximumCacheMemory(vtkIdType bytes)
+{
+  if (bytes < 0)
+  {
+    vtkErrorMacro("MaximumCacheMemory must be >= 0, got " << bytes << ".");
+    return;
+  }
+  vtkShadingSettings::Set(this, true, this->MaximumCacheMemory, bytes);
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetMaximumVisibilityBufferSize(vtkIdType values)
+{
+  if (values < 0)
+  {
+    vtkErrorMacro("MaximumVisibilityBufferSize must be >= 0, got " << values << ".");
+    return;
+  }
+  vtkShadingSettings::Set(this, true, this->MaximumVisibilityBufferSize, values);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBlinnPhongPass::GetCacheMemory()
+{
+  return static_cast<vtkIdType>(this->Internal->Visibility.GetCacheMemory());
 }
 
 //------------------------------------------------------------------------------
@@ -267,8 +302,13 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   lighting.MinimumDistance = this->MinimumDistance;
   lighting.AmbientOcclusionSamples = this->AmbientOcclusionSamples;
   lighting.AmbientOcclusionDistance = this->AmbientOcclusionDistance;
+  vtkBlinnPhongVisibilityStage::Options options;
+  options.Cache = this->UseVisibilityCache != 0;
+  options.MaximumCacheBytes = static_cast<size_t>(this->MaximumCacheMemory);
+  options.MaximumBufferValues = this->MaximumVisibilityBufferSize;
   const vtkBlinnPhongVisibilityStage::Counters c =
-    in.Visibility.Trace(ren, in.Plan, lighting, this);
+    in.Visibility.Trace(ren, in.Plan, lighting, options, this);
+  this->NumberOfCachedShadingPointsLastFrame = c.CachedPoints;
   this->NumberOfBVHBuilds += c.BVHBuilds;
   this->LastBVHBuildTime = c.BVHBuildTime;
   this->LastRayTime = c.RayTime;

@@ -188,6 +188,44 @@ public:
   vtkGetMacro(LastRayTime, double);
   ///@}
 
+  ///@{
+  /**
+   * The visibility cache (on by default): shadow and AO values are kept across frames, keyed by
+   * what they depend on: the traced geometry (actors, their data and matrices, which are
+   * visible), the occluders' opacities, the lights' geometry (position or direction, spot cone,
+   * ShadowAttenuation), the AO settings and, at Fragment, the camera and viewport. Face and
+   * Vertex keep each (triangle or vertex, side) value and trace only the points a frame needs
+   * that were not evaluated yet (a moving camera traces only the sides that newly face it);
+   * Fragment re-traces after a camera change. Anything else (colours, kd, ks, p, ambient values,
+   * light intensities, a frequency used before) casts no ray.
+   * NumberOfCachedShadingPointsLastFrame counts the points whose values were reused (the ray
+   * counters count only rays actually cast).
+   *
+   * The cache holds at most MaximumCacheMemory bytes (default 256 MiB; tables the frame does not
+   * use are dropped first, and a frame whose values do not fit is traced without the cache);
+   * GetCacheMemory() is what it holds. It is freed by ReleaseGraphicsResources(), when the traced
+   * geometry changes, and when the scene's geometry goes away.
+   */
+  vtkSetMacro(UseVisibilityCache, vtkTypeBool);
+  vtkGetMacro(UseVisibilityCache, vtkTypeBool);
+  vtkBooleanMacro(UseVisibilityCache, vtkTypeBool);
+  void SetMaximumCacheMemory(vtkIdType bytes);
+  vtkGetMacro(MaximumCacheMemory, vtkIdType);
+  vtkIdType GetCacheMemory();
+  vtkGetMacro(NumberOfCachedShadingPointsLastFrame, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * An upper bound on the number of values of the visibility buffer (a buffer texture), on top
+   * of OpenGL's GL_MAX_TEXTURE_BUFFER_SIZE (0, the default: that limit alone). A frame whose
+   * buffer is larger gets an error and is rendered without shadows and ambient occlusion.
+   * Lowering it is how the tests exercise that fallback. Negative values are rejected.
+   */
+  void SetMaximumVisibilityBufferSize(vtkIdType values);
+  vtkGetMacro(MaximumVisibilityBufferSize, vtkIdType);
+  ///@}
+
   /**
    * A readable key of the shader variant of the last render: the frequency, the number of
    * lights and the terms compiled in (ambient, diffuse, specular, falloff=..., spot, shadows,
@@ -265,6 +303,10 @@ protected:
   vtkIdType NumberOfSkippedRaysLastFrame = 0;
   double LastBVHBuildTime = 0.0;
   double LastRayTime = 0.0;
+  vtkTypeBool UseVisibilityCache = 1;
+  vtkIdType MaximumCacheMemory = vtkIdType(256) << 20;
+  vtkIdType MaximumVisibilityBufferSize = 0;
+  vtkIdType NumberOfCachedShadingPointsLastFrame = 0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;

@@ -3,6 +3,7 @@
 
 #include "vtkBlinnPhongMapperAccess.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkMatrix4x4.h"
@@ -11,6 +12,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
@@ -107,11 +109,16 @@ vtkBlinnPhongVisibilityStage::vtkBlinnPhongVisibilityStage() = default;
 vtkBlinnPhongVisibilityStage::~vtkBlinnPhongVisibilityStage() = default;
 
 //------------------------------------------------------------------------------
-vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
-  vtkRenderer* ren, const vtkBlinnPhongScenePlan& plan, const Lighting& lighting, vtkObject* owner)
+vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRenderer* ren,
+  const vtkBlinnPhongScenePlan& plan, const Lighting& lighting, const Options& options,
+  vtkObject* owner)
 {
   Counters counters;
   this->ByProp.clear();
+  if (!plan.Rays() && ren->VisibleActorCount() == 0)
+  {
+    this->ReleaseCache(); // the scene's geometry went away
+  }
   if (!plan.Rays() || !this->UpdateScene(ren, plan, lighting, counters, owner))
   {
     return counters;
@@ -129,14 +136,21 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
                                    << " values; shadows and ambient occlusion are off this frame.");
     return counters;
   }
-  this->Values.assign(std::max<size_t>(values, 1), 1.0f);
-
+  this->ValuesChanged = this->Values.size() != std::max<size_t>(values, 1);
+  if (this->ValuesChanged)
+  {
+    this->Values.assign(std::max<size_t>(values, 1), 1.0f);
+  }
+  this->Cache.BeginFrame(
+    vtkBlinnPhongVisibilityCache::LightingKey(this->Rays->GetScene(), this->Opacities),
+    options.Cache ? options.MaximumCacheBytes : 0);
+  using Kind = vtkBlinnPhongVisibilityCache::Kind;
   vtkCamera* cam = ren->GetActiveCamera();
   const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
-  RayCounts& counts = counters.Rays;
   if (plan.Frequency == ShadingFrequency::Fragment)
   {
-    this->TracePixels(ren, counts);
+    this->TracePixels(
+      ren, this->Cache.Acquire(Kind::Pixels, values / this->Stride, this->Stride), counters);
   }
   else
   {
@@ -144,16 +158,26 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
     {
       if (this->Layouts[k].Kind == Layout::Triangle)
       {
-        this->TraceTriangles(k, eye, counts);
+        const size_t points = 2 * size_t(this->Rays->GetNumberOfTriangles());
+        this->TraceTriangles(
+          k, eye, this->Cache.Acquire(Kind::Triangles, points, this->Stride), counters);
       }
       else
       {
-        this->TraceVertices(k, eye, counts);
+        const size_t points = 2 * this->VertexBase.back();
+        this->TraceVertices(
+          k, eye, this->Cache.Acquire(Kind::Vertices, points, this->Stride), counters);
       }
     }
+    if (this->ValuesChanged)
+    {
+      this->ValuesStamp = this->Cache.NextStamp();
+    }
+    this->UploadData = &this->Values;
+    this->UploadStamp = this->ValuesStamp;
   }
   counters.RayTime = Seconds(t0);
-  if (this->Upload(ren, owner))
+  if (this->Upload(ren, options.MaximumBufferValues, owner))
   {
     for (size_t k = 0; k < this->Traced.size(); ++k)
     {
@@ -164,12 +188,26 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
 }
 
 //------------------------------------------------------------------------------
-// The ray service's scene: rebuilt only when the traced geometry changed, else only its
-// lighting and effects are replaced.
+// The visible, lit surface actors with poly data (the scene reader's Meshes) and their opacity.
+std::vector<vtkShadingScene::SceneMesh> vtkBlinnPhongVisibilityStage::CollectSceneGeometry(
+  vtkRenderer* ren, std::vector<double>& opacities)
+{
+  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren);
+  opacities.clear();
+  for (const vtkShadingScene::SceneMesh& m : sources)
+  {
+    opacities.push_back(m.Actor->GetProperty()->GetOpacity());
+  }
+  return sources;
+}
+
+//------------------------------------------------------------------------------
+// The ray service's scene: rebuilt only when the traced geometry changed (the cache is then
+// cleared), else only its lighting and effects are replaced.
 bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnPhongScenePlan& plan,
   const Lighting& lighting, Counters& counters, vtkObject* owner)
 {
-  std::vector<vtkShadingScene::SceneMesh> sources = vtkShadingScene::Meshes(ren);
+  std::vector<vtkShadingScene::SceneMesh> sources = CollectSceneGeometry(ren, this->Opacities);
   const bool sameGeometry = this->Rays && sources.size() == this->Traced.size() &&
     std::equal(sources.begin(), sources.end(), this->Traced.begin(),
       [](const vtkShadingScene::SceneMesh& a, const vtkShadingScene::SceneMesh& b)
@@ -191,6 +229,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
     this->Rays->SetLighting(scene);
     return true;
   }
+  this->ReleaseCache(); // new geometry (or none): every value is stale
   const auto t0 = Clock::now();
   vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
   this->Traced = sources;
@@ -241,9 +280,11 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
     return static_cast<size_t>(this->Viewport[2]) * this->Viewport[3] * stride;
   }
   size_t values = 0;
+  this->VertexBase.assign(1, 0);
   for (size_t k = 0; k < this->Traced.size(); ++k)
   {
     vtkPolyData* pd = this->Traced[k].Data;
+    this->VertexBase.push_back(this->VertexBase.back() + size_t(pd->GetNumberOfPoints()));
     const bool normals = pd->GetPointData()->GetNormals() != nullptr;
     PropLayout& l = this->Layouts[k];
     l.Kind =
@@ -260,21 +301,35 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
 //------------------------------------------------------------------------------
 // Fragment: primary rays through the pixel centres of the viewport (the inverse of the camera's
 // composite projection, so perspective, parallel and off-axis cameras all work), a row at a
-// time, then the visibility of each hit.
-void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, RayCounts& counts)
+// time, then the visibility of each hit. A table traced for the same camera and viewport is
+// reused whole.
+void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, Table* table, Counters& counters)
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   vtkCamera* cam = ren->GetActiveCamera();
   const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
   const int w = this->Viewport[2], h = this->Viewport[3];
-  const size_t stride = static_cast<size_t>(this->Stride);
-  float* out = this->Values.data();
   vtkNew<vtkMatrix4x4> inv;
   inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
     h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
-  inv->Invert();
   const bool parallel = cam->GetParallelProjection() != 0;
-  counts += TraceInBlocks(rays, 0, h,
+  std::vector<double> view(inv->GetData(), inv->GetData() + 16);
+  view.insert(view.end(), { eye.x, eye.y, eye.z, parallel ? 1.0 : 0.0 });
+  view.insert(view.end(), this->Viewport, this->Viewport + 4);
+  std::vector<float>& target = table ? table->Data : this->Values;
+  this->UploadData = &target;
+  if (table && table->Valid && table->ViewKey == view)
+  {
+    counters.CachedPoints += table->ValidPoints;
+    this->UploadStamp = table->Stamp;
+    return;
+  }
+  std::fill(target.begin(), target.end(), 1.0f);
+  inv->Invert();
+  const size_t stride = static_cast<size_t>(this->Stride);
+  float* out = target.data();
+  std::atomic<long long> points(0);
+  counters.Rays += TraceInBlocks(rays, 0, h,
     [&](VisibilityBatch& batch, vtkIdType j0, vtkIdType j1)
     {
       std::vector<glm::dvec3> origins(w), directions(w);
@@ -310,36 +365,102 @@ void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, RayCounts& coun
             const size_t pix = static_cast<size_t>(j) * w + column[k];
             const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
             batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
+            ++points;
           }
         }
       }
     });
+  if (table)
+  {
+    table->Valid = true;
+    table->ViewKey = std::move(view);
+    table->ValidPoints = points;
+    table->Stamp = this->Cache.NextStamp();
+    this->UploadStamp = table->Stamp;
+  }
+  else
+  {
+    this->ValuesStamp = this->Cache.NextStamp();
+    this->UploadStamp = this->ValuesStamp;
+  }
 }
 
 //------------------------------------------------------------------------------
-// Face (and Vertex without point normals): one point per triangle centroid.
+// Copies a point's `stride` values to `to`, noting whether they changed.
+void vtkBlinnPhongVisibilityStage::Put(const float* from, float* to)
+{
+  if (!std::equal(from, from + this->Stride, to))
+  {
+    std::copy(from, from + this->Stride, to);
+    this->ValuesChanged = true;
+  }
+}
+
+//------------------------------------------------------------------------------
+// Face (and Vertex without point normals): one point per triangle centroid, on the side of the
+// triangle that faces the eye. Only the (triangle, side) points the table does not know are
+// traced.
 void vtkBlinnPhongVisibilityStage::TraceTriangles(
-  size_t mesh, const glm::dvec3& eye, RayCounts& counts)
+  size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters)
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
+  const int32_t last = this->LastTriangle(mesh);
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
-  counts += TraceInBlocks(rays, first, this->LastTriangle(mesh),
-    [&](VisibilityBatch& batch, vtkIdType t0, vtkIdType t1)
+  std::vector<unsigned char> back(static_cast<size_t>(last - first));
+  vtkSMPTools::For(first, last,
+    [&](vtkIdType t0, vtkIdType t1)
     {
       for (vtkIdType t = t0; t < t1; ++t)
       {
-        batch.Add(rays.FaceShadePoint(static_cast<int32_t>(t), eye), base + (t - first) * stride);
+        const ShadePoint f = rays.FaceShadePoint(static_cast<int32_t>(t), eye);
+        back[t - first] = glm::dot(f.N, f.Ng) < 0.0 ? 1 : 0;
       }
     });
+  std::vector<int32_t> missing;
+  for (int32_t t = first; t < last; ++t)
+  {
+    if (!table || !table->Known[2 * size_t(t) + back[t - first]])
+    {
+      missing.push_back(t);
+    }
+  }
+  auto slot = [&](int32_t t) -> float*
+  {
+    return table ? table->Data.data() + (2 * size_t(t) + back[t - first]) * stride
+                 : base + (t - first) * stride;
+  };
+  counters.Rays += TraceInBlocks(rays, 0, static_cast<vtkIdType>(missing.size()),
+    [&](VisibilityBatch& batch, vtkIdType i0, vtkIdType i1)
+    {
+      for (vtkIdType i = i0; i < i1; ++i)
+      {
+        batch.Add(rays.FaceShadePoint(missing[i], eye), slot(missing[i]));
+      }
+    });
+  counters.CachedPoints += static_cast<long long>(last - first) - missing.size();
+  if (!table)
+  {
+    this->ValuesChanged = this->ValuesChanged || !missing.empty();
+    return;
+  }
+  for (int32_t t : missing)
+  {
+    table->Known[2 * size_t(t) + back[t - first]] = 1;
+  }
+  for (int32_t t = first; t < last; ++t)
+  {
+    this->Put(slot(t), base + (t - first) * stride);
+  }
 }
 
 //------------------------------------------------------------------------------
 // Vertex: only the sides the triangles facing the eye (or away from it) need; a vertex shared by
-// front- and back-facing triangles gets both, most get one.
+// front- and back-facing triangles gets both, most get one. Only the (vertex, side) points the
+// table does not know are traced; the sides not needed read 1.
 void vtkBlinnPhongVisibilityStage::TraceVertices(
-  size_t mesh, const glm::dvec3& eye, RayCounts& counts)
+  size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters)
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
@@ -362,58 +483,94 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
   }
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
-  counts += TraceInBlocks(rays, 0, npts,
-    [&](VisibilityBatch& batch, vtkIdType v0, vtkIdType v1)
+  const size_t tableBase = 2 * this->VertexBase[mesh];
+  std::vector<size_t> missing; // 2 v + side
+  for (size_t p = 0; p < 2 * size_t(npts); ++p)
+  {
+    if ((sides[p / 2] & (1 << (p % 2))) && (!table || !table->Known[tableBase + p]))
     {
-      for (vtkIdType v = v0; v < v1; ++v)
+      missing.push_back(p);
+    }
+  }
+  auto slot = [&](size_t p) -> float*
+  { return table ? table->Data.data() + (tableBase + p) * stride : base + p * stride; };
+  counters.Rays += TraceInBlocks(rays, 0, static_cast<vtkIdType>(missing.size()),
+    [&](VisibilityBatch& batch, vtkIdType i0, vtkIdType i1)
+    {
+      for (vtkIdType i = i0; i < i1; ++i)
       {
-        for (int side = 0; side < 2; ++side)
-        {
-          if (sides[v] & (1 << side))
-          {
-            batch.Add(rays.VertexShadePoint(static_cast<int32_t>(mesh), static_cast<uint32_t>(v),
-                        side == 1, fallback[v]),
-              base + (2 * v + side) * stride);
-          }
-        }
+        const size_t p = missing[i], v = p / 2;
+        batch.Add(rays.VertexShadePoint(
+                    static_cast<int32_t>(mesh), static_cast<uint32_t>(v), p % 2 == 1, fallback[v]),
+          slot(p));
       }
     });
+  long long needed = 0;
+  const std::vector<float> ones(stride, 1.0f);
+  for (size_t p = 0; p < 2 * size_t(npts); ++p)
+  {
+    const bool used = (sides[p / 2] & (1 << (p % 2))) != 0;
+    needed += used ? 1 : 0;
+    if (table)
+    {
+      table->Known[tableBase + p] = table->Known[tableBase + p] || used;
+    }
+    if (table || !used)
+    {
+      this->Put(used ? slot(p) : ones.data(), base + p * stride);
+    }
+  }
+  counters.CachedPoints += needed - static_cast<long long>(missing.size());
+  this->ValuesChanged = this->ValuesChanged || (!table && !missing.empty());
 }
 
 //------------------------------------------------------------------------------
-// Uploads the values as a float buffer texture that every rewritten stage can texelFetch.
-bool vtkBlinnPhongVisibilityStage::Upload(vtkRenderer* ren, vtkObject* owner)
+// Uploads the frame's values (UploadData) as a float buffer texture that every rewritten stage
+// can texelFetch; values the texture already holds are not uploaded again.
+bool vtkBlinnPhongVisibilityStage::Upload(vtkRenderer* ren, long long limit, vtkObject* owner)
 {
   vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!win)
+  if (!win || !this->UploadData)
   {
     return false;
   }
+  const std::vector<float>& data = *this->UploadData;
   if (!this->Buffer)
   {
     this->Buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->Buffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
+  if (this->Texture->GetContext() != win)
+  {
+    this->UploadedData = nullptr;
+  }
   this->Texture->SetContext(win);
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  if (this->Values.size() > static_cast<size_t>(std::max(0, maxTexels)))
+  const long long most = limit > 0 ? std::min<long long>(limit, maxTexels) : maxTexels;
+  if (data.size() > static_cast<size_t>(std::max(0LL, most)))
   {
-    vtkErrorWithObjectMacro(owner, << "The visibility buffer needs " << this->Values.size()
+    vtkErrorWithObjectMacro(owner, << "The visibility buffer needs " << data.size()
                                    << " values, more than this OpenGL's buffer textures hold ("
-                                   << maxTexels
+                                   << most
                                    << "); shadows and ambient occlusion are off this frame.");
     return false;
   }
-  if (!this->Buffer->Upload(this->Values, vtkOpenGLBufferObject::TextureBuffer) ||
-    !this->Texture->CreateTextureBuffer(
-      static_cast<unsigned int>(this->Values.size()), 1, VTK_FLOAT, this->Buffer))
+  if (this->UploadedData != &data || this->UploadedStamp != this->UploadStamp)
   {
-    vtkErrorWithObjectMacro(
-      owner, << "Could not upload the visibility buffer (" << this->Values.size()
-             << " values); shadows and ambient occlusion are off this frame.");
-    return false;
+    this->UploadedData = nullptr;
+    if (!this->Buffer->Upload(data, vtkOpenGLBufferObject::TextureBuffer) ||
+      !this->Texture->CreateTextureBuffer(
+        static_cast<unsigned int>(data.size()), 1, VTK_FLOAT, this->Buffer))
+    {
+      vtkErrorWithObjectMacro(
+        owner, << "Could not upload the visibility buffer (" << data.size()
+               << " values); shadows and ambient occlusion are off this frame.");
+      return false;
+    }
+    this->UploadedData = &data;
+    this->UploadedStamp = this->UploadStamp;
   }
   this->Texture->Activate();
   this->TextureActive = true;
@@ -469,8 +626,16 @@ void vtkBlinnPhongVisibilityStage::EndFrame()
 }
 
 //------------------------------------------------------------------------------
+void vtkBlinnPhongVisibilityStage::ReleaseCache()
+{
+  this->Cache.Clear();
+  this->UploadedData = nullptr;
+}
+
+//------------------------------------------------------------------------------
 void vtkBlinnPhongVisibilityStage::ReleaseGraphicsResources(vtkWindow* w)
 {
+  this->ReleaseCache();
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(w);

@@ -21,6 +21,7 @@
 #define vtkBlinnPhongVisibilityStage_h
 
 #include "vtkBlinnPhongScenePlan.h"
+#include "vtkBlinnPhongVisibilityCache.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingSceneReader.h"
 #include "vtkSmartPointer.h"
@@ -56,11 +57,20 @@ public:
     double AmbientOcclusionDistance = 0.0;
   };
 
+  /// The pass's settings of the stage.
+  struct Options
+  {
+    bool Cache = true;            ///< keep visibility across frames (vtkBlinnPhongVisibilityCache)
+    size_t MaximumCacheBytes = 0; ///< the cache's budget
+    long long MaximumBufferValues = 0; ///< > 0: a lower limit than GL_MAX_TEXTURE_BUFFER_SIZE
+  };
+
   /// What the stage did this frame (the pass's counters).
   struct Counters
   {
     vtkShadingCore::RayCounts Rays;
-    int BVHBuilds = 0; ///< 0 or 1
+    long long CachedPoints = 0; ///< shading points whose values came from the cache
+    int BVHBuilds = 0;          ///< 0 or 1
     double BVHBuildTime = 0.0;
     double RayTime = 0.0;
   };
@@ -68,7 +78,11 @@ public:
   /// Traces this frame's visibility (`owner` reports errors). Without rays it only forgets the
   /// last frame's layouts.
   Counters Trace(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
-    const Lighting& lighting, vtkObject* owner);
+    const Lighting& lighting, const Options& options, vtkObject* owner);
+
+  /// Bytes held by the visibility cache; ReleaseCache() frees them.
+  size_t GetCacheMemory() const { return this->Cache.GetMemory(); }
+  void ReleaseCache();
 
   /// Sets the visibility uniforms of a rewritten program that reads them.
   void ApplyUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
@@ -94,20 +108,35 @@ private:
     int StripOffset = 0; // triangle index of the first strip triangle (Triangle layout)
   };
 
+  using Table = vtkBlinnPhongVisibilityCache::Table;
+  /// The scene's geometry: the actors whose triangles are traced, and their opacities. (The one
+  /// place that collects it.)
+  static std::vector<vtkShadingScene::SceneMesh> CollectSceneGeometry(
+    vtkRenderer* renderer, std::vector<double>& opacities);
   bool UpdateScene(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
     const Lighting& lighting, Counters& counters, vtkObject* owner);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
-  void TracePixels(vtkRenderer* renderer, vtkShadingCore::RayCounts& counts);
-  void TraceTriangles(size_t mesh, const glm::dvec3& eye, vtkShadingCore::RayCounts& counts);
-  void TraceVertices(size_t mesh, const glm::dvec3& eye, vtkShadingCore::RayCounts& counts);
-  bool Upload(vtkRenderer* renderer, vtkObject* owner);
+  void TracePixels(vtkRenderer* renderer, Table* table, Counters& counters);
+  void TraceTriangles(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
+  void TraceVertices(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
+  void Put(const float* from, float* to);
+  bool Upload(vtkRenderer* renderer, long long limit, vtkObject* owner);
   int32_t LastTriangle(size_t mesh) const;
 
   std::unique_ptr<vtkShadingCore::RayService> Rays;
   std::vector<vtkShadingScene::SceneMesh> Traced;
   std::vector<PropLayout> Layouts; // of Traced, this frame
   std::unordered_map<vtkProp*, PropLayout> ByProp;
-  std::vector<float> Values;
+  std::vector<float> Values; // the frame's buffer at Face and Vertex, and Fragment without cache
+  std::vector<double> Opacities;  // of Traced
+  std::vector<size_t> VertexBase; // first point of each mesh in the Vertices table
+  vtkBlinnPhongVisibilityCache Cache;
+  const std::vector<float>* UploadData = nullptr; // what goes to the GPU this frame, its stamp
+  unsigned long long UploadStamp = 0;
+  unsigned long long ValuesStamp = 0;
+  const std::vector<float>* UploadedData = nullptr; // what the texture holds, its stamp
+  unsigned long long UploadedStamp = 0;
+  bool ValuesChanged = false;
   int Stride = 0;
   int Viewport[4] = { 0, 0, 0, 0 }; // x, y, width, height of the traced pixels
   vtkSmartPointer<vtkOpenGLBufferObject> Buffer;

@@ -28,6 +28,7 @@ GpuScene::GpuScene()
   this->Renderer->SetBackground(0.0, 0.0, 0.0);
   this->Renderer->AutomaticLightCreationOff();
   this->Pass->SetDelegatePass(vtkNew<vtkRenderStepsPass>());
+  this->Pass->UseVisibilityCacheOff(); // every timed frame traces: the study measures that cost
   this->Float.Wrap(this->Renderer, this->Pass);
 }
 

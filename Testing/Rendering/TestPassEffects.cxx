@@ -111,7 +111,7 @@ TEST(Effects, OnlyWhatTheSceneCallsForIsSimulated)
   EXPECT_EQ(pass->GetNumberOfBVHBuilds(), 0);
   EXPECT_EQ(pass->GetNumberOfRaysLastFrame(), 0);
 
-  // Shadows asked for: built exactly once, rays every frame.
+  // Shadows asked for: built exactly once; an unchanged frame reuses the cached visibility.
   scene.Renderer->UseShadowsOn();
   scene.Render();
   EXPECT_TRUE(Has(pass->GetShaderVariantKey(), " shadows"));
@@ -125,7 +125,8 @@ TEST(Effects, OnlyWhatTheSceneCallsForIsSimulated)
   scene.Render();
   EXPECT_EQ(pass->GetNumberOfBVHBuilds(), 1);
   EXPECT_EQ(pass->GetLastBVHBuildTime(), 0.0);
-  EXPECT_GT(pass->GetNumberOfRaysLastFrame(), 0);
+  EXPECT_EQ(pass->GetNumberOfRaysLastFrame(), 0);
+  EXPECT_GT(pass->GetNumberOfCachedShadingPointsLastFrame(), 0);
 
   // Moving the camera (a headlight would move too) does not rebuild.
   scene.Renderer->GetActiveCamera()->Azimuth(25.0);
