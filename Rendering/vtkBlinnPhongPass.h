@@ -53,8 +53,13 @@
  *   pixel centre finds the point). The values go to the shaders as a float buffer texture.
  * - the Embree scene holds every visible lit surface actor whose input is a vtkPolyData (its
  *   actor matrix applied, re-centred in double before the float BVH) and is rebuilt only when an
- *   actor, its data (MTime), its matrix or its visibility changes; a moving camera only re-casts.
- *   Composite data sets neither cast nor receive shadows (a warning says so).
+ *   actor, its data (MTime), its matrix, its visibility or its opacity changes; the visibility
+ *   values are kept across frames (see SetUseVisibilityCache). Composite data sets neither cast
+ *   nor receive shadows (a warning says so).
+ * - translucent occluders transmit: a shadow or AO ray that crosses surfaces of opacities a1,
+ *   a2, ... carries prod(1 - ai) of the light (each crossing counts: a closed translucent box
+ *   passes (1 - a)^2; opacity 1 blocks), with an Embree occlusion filter on the translucent
+ *   meshes only; the shader variant key then ends in " transmission".
  * - ray origins are offset by a floating-point error bound (pbrt-style), not an epsilon; a point
  *   whose ray would not be finite is unshadowed and counted (GetNumberOfSkippedRaysLastFrame).
  *

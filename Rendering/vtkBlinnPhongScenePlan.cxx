@@ -26,6 +26,7 @@ vtkBlinnPhongScenePlan vtkBlinnPhongScenePlan::Make(
   plan.Specular = specularLight && materials.Specular;
   plan.Shadows = settings.UseShadows && shadowLight && materials.AnySurface;
   plan.AO = settings.AmbientOcclusionSamples > 0 && plan.Ambient;
+  plan.Transmission = plan.Rays() && materials.Translucent;
   return plan;
 }
 
@@ -62,6 +63,10 @@ std::string vtkBlinnPhongScenePlan::Key() const
   if (this->AO)
   {
     k << " ao";
+  }
+  if (this->Transmission)
+  {
+    k << " transmission";
   }
   return k.str();
 }

@@ -40,8 +40,9 @@ public:
   bool Positional = false;
   bool Spot = false;
   bool VTKFalloff = false;
-  bool Shadows = false; ///< UseShadows, a light with ShadowAttenuation > 0, and a lit surface
-  bool AO = false;      ///< AmbientOcclusionSamples > 0 and an ambient term
+  bool Shadows = false;      ///< UseShadows, a light with ShadowAttenuation > 0, and a lit surface
+  bool AO = false;           ///< AmbientOcclusionSamples > 0 and an ambient term
+  bool Transmission = false; ///< rays are cast and some lit prop is translucent (opacity < 1)
   vtkShadingCore::ShadingFrequency Frequency = vtkShadingCore::ShadingFrequency::Fragment;
   int MaximumNumberOfLights = 16;
 

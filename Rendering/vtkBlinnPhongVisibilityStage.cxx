@@ -208,7 +208,8 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   const Lighting& lighting, Counters& counters, vtkObject* owner)
 {
   std::vector<vtkShadingScene::SceneMesh> sources = CollectSceneGeometry(ren, this->Opacities);
-  const bool sameGeometry = this->Rays && sources.size() == this->Traced.size() &&
+  const bool sameGeometry = this->Rays && this->Opacities == this->TracedOpacities &&
+    sources.size() == this->Traced.size() &&
     std::equal(sources.begin(), sources.end(), this->Traced.begin(),
       [](const vtkShadingScene::SceneMesh& a, const vtkShadingScene::SceneMesh& b)
       { return a.SameGeometry(b); });
@@ -233,6 +234,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   const auto t0 = Clock::now();
   vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
   this->Traced = sources;
+  this->TracedOpacities = this->Opacities;
   if (!this->Rays)
   {
     this->Rays.reset(new vtkShadingCore::RayService);

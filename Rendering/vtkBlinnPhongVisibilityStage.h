@@ -128,8 +128,9 @@ private:
   std::vector<PropLayout> Layouts; // of Traced, this frame
   std::unordered_map<vtkProp*, PropLayout> ByProp;
   std::vector<float> Values; // the frame's buffer at Face and Vertex, and Fragment without cache
-  std::vector<double> Opacities;  // of Traced
-  std::vector<size_t> VertexBase; // first point of each mesh in the Vertices table
+  std::vector<double> Opacities;       // of this frame's meshes
+  std::vector<double> TracedOpacities; // of Traced (its occluders transmit 1 - a)
+  std::vector<size_t> VertexBase;      // first point of each mesh in the Vertices table
   vtkBlinnPhongVisibilityCache Cache;
   const std::vector<float>* UploadData = nullptr; // what goes to the GPU this frame, its stamp
   unsigned long long UploadStamp = 0;

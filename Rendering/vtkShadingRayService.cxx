@@ -26,6 +26,9 @@ struct RayService::Internals
   std::vector<int32_t> TriLocal;
   std::vector<int32_t> TriFirst;         // first concatenated triangle of each mesh
   std::vector<uint64_t> VertexKeyOffset; // first concatenated vertex of each mesh
+  std::vector<float> Opacity;            // of each mesh (geometry id), clamped to [0, 1]
+  bool Transmission = false;             // some mesh has Opacity < 1
+  bool FilterSupported = true;           // this Embree calls filter functions
 
   void Report(const std::string& message) const
   {
@@ -90,6 +93,55 @@ void OnEmbreeError(void* user, RTCError code, const char* message)
       (message ? message : ""));
   }
 }
+
+// One surface crossing of a transmitting ray: the mesh and the distance.
+struct Crossing
+{
+  unsigned int Geometry;
+  float T;
+};
+
+// The context of a transmitting occlusion query: the mesh opacities and, per ray (its id), the
+// transmission so far and the crossings counted.
+struct TransmissionContext
+{
+  RTCIntersectContext Context; // first: Embree hands the filter a pointer to it
+  const float* Opacity = nullptr;
+  float* Transmission = nullptr;
+  std::vector<std::vector<Crossing>>* Crossed = nullptr;
+};
+
+// Occlusion filter of the translucent geometries: each new crossing multiplies the ray's
+// transmission by 1 - a and is rejected (the ray goes on); a ray that transmits nothing more is
+// occluded. Hits of one mesh at the same distance are one crossing: the same triangle reported
+// again (a high-quality BVH may) or the triangles that share the edge or vertex the ray meets.
+void TransmissionFilter(const RTCFilterFunctionNArguments* args)
+{
+  const auto* tc = reinterpret_cast<const TransmissionContext*>(args->context);
+  for (unsigned int i = 0; i < args->N; ++i)
+  {
+    if (args->valid[i] != -1)
+    {
+      continue;
+    }
+    const unsigned int geom = RTCHitN_geomID(args->hit, args->N, i);
+    const float t = RTCRayN_tfar(args->ray, args->N, i);
+    const unsigned int id = RTCRayN_id(args->ray, args->N, i);
+    std::vector<Crossing>& crossed = (*tc->Crossed)[id];
+    const bool counted = std::any_of(crossed.begin(), crossed.end(),
+      [&](const Crossing& c)
+      { return c.Geometry == geom && std::fabs(c.T - t) <= 1e-5f * std::max(c.T, t); });
+    if (!counted)
+    {
+      crossed.push_back(Crossing{ geom, t });
+      tc->Transmission[id] *= 1.0f - tc->Opacity[geom];
+    }
+    if (tc->Transmission[id] > 0.0f)
+    {
+      args->valid[i] = 0; // not occluded yet: look further
+    }
+  }
+}
 }
 
 bool RayService::Internals::EnsureDevice()
@@ -104,6 +156,8 @@ bool RayService::Internals::EnsureDevice()
       return false;
     }
     rtcSetDeviceErrorFunction(this->Device, &OnEmbreeError, &this->OnError);
+    this->FilterSupported =
+      rtcGetDeviceProperty(this->Device, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) != 0;
   }
   return true;
 }
@@ -158,6 +212,17 @@ void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
     this->TriMesh.push_back(meshIndex);
     this->TriLocal.push_back(static_cast<int32_t>(t));
   }
+  const double a = std::isfinite(m.Opacity) ? std::min(1.0, std::max(0.0, m.Opacity)) : 1.0;
+  this->Opacity.push_back(static_cast<float>(a));
+  if (a < 1.0 && !this->FilterSupported)
+  {
+    this->Report("This Embree has no filter functions: translucent occluders block all light.");
+  }
+  else if (a < 1.0)
+  {
+    rtcSetGeometryOccludedFilterFunction(geom, &TransmissionFilter);
+    this->Transmission = true;
+  }
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(this->Scene, geom, static_cast<unsigned>(meshIndex));
   rtcReleaseGeometry(geom);
@@ -184,6 +249,8 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.TriLocal.clear();
   in.TriFirst.clear();
   in.VertexKeyOffset.clear();
+  in.Opacity.clear();
+  in.Transmission = false;
   if (!in.EnsureDevice())
   {
     return false;
@@ -246,15 +313,17 @@ glm::dvec3 FaceNormal(const ReferenceMesh& m, const glm::u32vec3& t)
 namespace
 {
 // Hands `rays` to one of Embree's stream queries, `trace(ctx, first, count)`, 256 at a time.
+// `context`: the query's context (default: a plain one).
 template <typename Ray, typename Trace>
-void TraceInChunks(std::vector<Ray>& rays, Trace&& trace)
+void TraceInChunks(std::vector<Ray>& rays, Trace&& trace, RTCIntersectContext* context = nullptr)
 {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+  RTCIntersectContext plain;
+  rtcInitIntersectContext(&plain);
+  RTCIntersectContext* ctx = context ? context : &plain;
   constexpr size_t chunk = 256;
   for (size_t b = 0; b < rays.size(); b += chunk)
   {
-    trace(&ctx, rays.data() + b, static_cast<unsigned int>(std::min(chunk, rays.size() - b)));
+    trace(ctx, rays.data() + b, static_cast<unsigned int>(std::min(chunk, rays.size() - b)));
   }
 }
 
@@ -317,6 +386,31 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   }
 }
 
+// TraceInChunks with the transmission filter's context: `transmission[r]` is what ray r
+// (its id) carries through the translucent surfaces it crosses.
+template <typename Trace>
+void TraceTransmitting(
+  const float* opacity, std::vector<RTCRay>& rays, std::vector<float>& transmission, Trace&& trace)
+{
+  thread_local std::vector<std::vector<Crossing>> crossed;
+  transmission.assign(rays.size(), 1.0f);
+  if (crossed.size() < rays.size())
+  {
+    crossed.resize(rays.size());
+  }
+  for (size_t r = 0; r < rays.size(); ++r)
+  {
+    rays[r].id = static_cast<unsigned int>(r);
+    crossed[r].clear();
+  }
+  TransmissionContext tc;
+  rtcInitIntersectContext(&tc.Context);
+  tc.Opacity = opacity;
+  tc.Transmission = transmission.data();
+  tc.Crossed = &crossed;
+  TraceInChunks(rays, trace, &tc.Context);
+}
+
 RTCRay MakeOcclusionRay(const glm::dvec3& org, const glm::dvec3& dir, float tfar)
 {
   RTCRay ray;
@@ -365,10 +459,8 @@ void RayService::ComputeVisibility(
   // Per-thread buffers, kept between calls (no allocation per block).
   thread_local std::vector<RTCRay> rays;
   thread_local std::vector<OcclusionTarget> targets;
-  thread_local std::vector<uint32_t> open;
   rays.clear();
   targets.clear();
-  open.assign(ao ? n : 0, 0);
   const double aoDistance = in.AODistance();
   for (size_t i = 0; i < n; ++i)
   {
@@ -381,25 +473,39 @@ void RayService::ComputeVisibility(
       });
   }
   // Every ray of the batch, then one rtcOccluded1M per chunk: Embree traces them in packets.
-  TraceInChunks(rays,
-    [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
-    { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
+  thread_local std::vector<float> transmission;
+  if (in.Transmission)
+  {
+    TraceTransmitting(in.Opacity.data(), rays, transmission,
+      [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
+      { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
+  }
+  else
+  {
+    TraceInChunks(rays,
+      [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
+      { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
+  }
+  thread_local std::vector<float> open;
+  open.assign(ao ? n : 0, 0.0f);
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const OcclusionTarget& t = targets[r];
-    const bool occluded = !(rays[r].tfar >= 0.0f); // Embree sets tfar to -inf on a hit
+    // Embree sets tfar to -inf on a hit; else the ray carries its transmission (1: nothing).
+    const float passed =
+      !(rays[r].tfar >= 0.0f) ? 0.0f : (in.Transmission ? transmission[r] : 1.0f);
     if (t.Slot >= 0)
     {
       ++counts.Shadow;
-      if (occluded)
+      if (passed < 1.0f)
       {
-        out[t.Point][t.Slot] = t.Blocked;
+        out[t.Point][t.Slot] = 1.0f - (1.0f - t.Blocked) * (1.0f - passed);
       }
     }
     else
     {
       ++counts.AO;
-      open[t.Point] += occluded ? 0 : 1;
+      open[t.Point] += passed;
     }
   }
   if (ao)
@@ -428,6 +534,11 @@ void RayService::OcclusionRays(
       r.Slot = t.Slot;
       rays.push_back(r);
     });
+}
+
+bool RayService::HasTransmission() const
+{
+  return this->Internal->Transmission;
 }
 
 glm::dvec3 RayService::GetCenter() const

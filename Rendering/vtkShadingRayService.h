@@ -46,6 +46,8 @@ struct ReferenceMesh
   std::vector<glm::dvec3> Normals; ///< unit vertex normals, one per point (zero: face normal)
   std::vector<glm::u32vec3> Triangles;
   BlinnPhongMaterial Material;
+  /// As an occluder: 1 blocks; a < 1 transmits 1 - a of a shadow or AO ray at each crossing.
+  double Opacity = 1.0;
 };
 
 /// The meshes, lights, ambient and effects of a scene.
@@ -168,6 +170,12 @@ public:
    * each light's factor 1 - ShadowAttenuation (1 - visible), then the unoccluded ambient
    * fraction. All their rays are built first, then traced with rtcOccluded1M. Thread-safe; call
    * it on blocks of a few hundred points per thread.
+   *
+   * Translucent occluders (ReferenceMesh::Opacity a < 1) transmit: a ray that crosses surfaces
+   * of opacities a1, a2, ... carries T = prod(1 - ai) (each crossing counts, so a closed
+   * translucent box crossed through passes (1 - a)^2), and its value is 1 - ShadowAttenuation
+   * (1 - T) for a light, T for an AO ray. This is an occlusion filter function on the translucent
+   * geometries only (HasTransmission()); a scene without them keeps the plain occlusion query.
    */
   void ComputeVisibility(
     const ShadePoint* points, float* const* out, size_t n, RayCounts& counts) const;
@@ -178,6 +186,9 @@ public:
    */
   void OcclusionRays(
     const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const;
+
+  /// Whether some mesh of the scene has an opacity below 1 (its occlusion rays transmit).
+  bool HasTransmission() const;
 
   /// The point world coordinates are re-centred on (the bounding-box centre of the scene).
   glm::dvec3 GetCenter() const;

@@ -198,6 +198,7 @@ void AddMesh(vtkActor* actor, vtkPolyData* pd, vtkMatrix4x4* m, SceneMesh& sourc
   mesh.Material.Diffuse = prop->GetDiffuse() * dc;
   mesh.Material.Specular = prop->GetSpecular() * sc;
   mesh.Material.Power = prop->GetSpecularPower();
+  mesh.Opacity = prop->GetOpacity();
   // vtkProperty clamps SpecularPower to [0, 128]; the pass's actor key lifts that limit.
   vtkInformation* keys = actor->GetPropertyKeys();
   if (keys && keys->Has(vtkShadingActorKeys::SPECULAR_POWER()))
@@ -229,6 +230,7 @@ SceneMaterials Materials(vtkRenderer* renderer)
         continue;
       }
       result.AnySurface = true;
+      result.Translucent = result.Translucent || p->GetOpacity() < 1.0;
       const double* sc = p->GetSpecularColor();
       result.Ambient = result.Ambient || (sceneAmbient && p->GetAmbient() > 0.0);
       result.Specular =

@@ -85,9 +85,10 @@ VTKSHADINGRENDERING_EXPORT vtkIdType Triangulate(
 /// What the lit props of a renderer ask of the model (the scene plan's inputs).
 struct SceneMaterials
 {
-  bool AnySurface = false; ///< some visible actor has a lit property
-  bool Ambient = false;    ///< the renderer's Ia is not 0 and some lit property has ka > 0
-  bool Specular = false;   ///< some lit property has ks > 0 with a specular colour
+  bool AnySurface = false;  ///< some visible actor has a lit property
+  bool Ambient = false;     ///< the renderer's Ia is not 0 and some lit property has ka > 0
+  bool Specular = false;    ///< some lit property has ks > 0 with a specular colour
+  bool Translucent = false; ///< some lit property has an opacity below 1
 };
 
 /**
@@ -106,7 +107,8 @@ VTKSHADINGRENDERING_EXPORT std::vector<SceneMesh> Meshes(vtkRenderer* renderer);
  * Appends each of `sources` to `meshes` as triangles in world coordinates: points through the
  * actor matrix, active point normals through its normal matrix (none: zero normals, so the face
  * normal is used), polygons fanned (0, k, k+1), strips split, and the vtkProperty's material
- * (vtkShadingActorKeys::SPECULAR_POWER() included). Sets each source's PolygonTriangles.
+ * (vtkShadingActorKeys::SPECULAR_POWER() included) and its opacity (as an occluder). Sets each
+ * source's PolygonTriangles.
  */
 VTKSHADINGRENDERING_EXPORT void ReferenceMeshes(
   std::vector<SceneMesh>& sources, std::vector<vtkShadingCore::ReferenceMesh>& meshes);

@@ -238,3 +238,127 @@ TEST(ShadowsBruteForce, AmbientOcclusionUnderASphereIsOneMinusRadiusOverHeightSq
     EXPECT_NEAR(sum / points, 1.0 - (R / h) * (R / h), 0.01) << "h = " << h;
   }
 }
+
+namespace
+{
+// `m` moved by `offset`, as an occluder of opacity `opacity`.
+ReferenceMesh Placed(ReferenceMesh m, const dvec3& offset, double opacity)
+{
+  for (dvec3& p : m.Points)
+  {
+    p += offset;
+  }
+  m.Opacity = opacity;
+  return m;
+}
+
+// The shadow value of a point light at (0, 0, 4) at ground points near the origin (under the
+// occluders of `scene`, mesh 0 being the ground), averaged; each point's value must be the same.
+double ShadowUnder(ReferenceScene scene, double shadowAttenuation = 1.0)
+{
+  BlinnPhongLight light;
+  light.Positional = true;
+  light.Position = dvec3(0.0, 0.0, 4.0);
+  light.ShadowAttenuation = shadowAttenuation;
+  scene.Lights = { light };
+  scene.Shadows = true;
+  RayService rays;
+  EXPECT_TRUE(rays.SetScene(scene));
+  EXPECT_EQ(rays.HasTransmission(), scene.Meshes.size() > 1 && scene.Meshes[1].Opacity < 1.0);
+  double sum = 0.0, lo = 1.0, hi = 0.0;
+  int n = 0;
+  for (int32_t t = 0; t < rays.GetFirstTriangle(1); ++t)
+  {
+    const ShadePoint sp = rays.FaceShadePoint(t, dvec3(0.0, -3.0, 5.0));
+    if (std::fabs(sp.P.x) > 0.2 || std::fabs(sp.P.y) > 0.2)
+    {
+      continue;
+    }
+    float v = -1.0f;
+    float* out = &v;
+    RayCounts counts;
+    rays.ComputeVisibility(&sp, &out, 1, counts);
+    sum += v;
+    lo = std::min(lo, double(v));
+    hi = std::max(hi, double(v));
+    ++n;
+  }
+  EXPECT_GT(n, 4);
+  EXPECT_LT(hi - lo, 1e-6) << "every point under the occluders sees the same";
+  return n ? sum / n : -1.0;
+}
+}
+
+// A shadow ray through translucent surfaces of opacities a1, a2, ... carries prod(1 - ai): one
+// square passes 1 - a, a closed sphere (crossed twice) (1 - a)^2, two squares (1 - a1)(1 - a2);
+// opacity 1 blocks; ShadowAttenuation s scales what is blocked: 1 - s (1 - T).
+TEST(ShadowsBruteForce, TranslucentOccludersTransmit)
+{
+  const ReferenceMesh ground = Ground(40, 4.0);
+  const ReferenceMesh square = Ground(2, 1.0);
+  const ReferenceMesh ball = Sphere(dvec3(0.0), 0.5, 32, 16);
+  auto scene = [&](std::vector<ReferenceMesh> occluders)
+  {
+    ReferenceScene s;
+    s.Meshes.push_back(ground);
+    s.Meshes.insert(s.Meshes.end(), occluders.begin(), occluders.end());
+    return s;
+  };
+  struct Case
+  {
+    const char* What;
+    ReferenceScene Scene;
+    double Attenuation;
+    double Expected;
+  };
+  const Case cases[] = {
+    { "square a = 0.5", scene({ Placed(square, dvec3(0, 0, 1), 0.5) }), 1.0, 0.5 },
+    { "square a = 0.2", scene({ Placed(square, dvec3(0, 0, 1), 0.2) }), 1.0, 0.8 },
+    { "closed sphere a = 0.4", scene({ Placed(ball, dvec3(0, 0, 2), 0.4) }), 1.0, 0.36 },
+    { "squares 0.3, 0.6",
+      scene({ Placed(square, dvec3(0, 0, 1), 0.3), Placed(square, dvec3(0, 0, 2), 0.6) }), 1.0,
+      0.28 },
+    { "square a = 1", scene({ Placed(square, dvec3(0, 0, 1), 1.0) }), 1.0, 0.0 },
+    { "square a = 0.5, s = 0.5", scene({ Placed(square, dvec3(0, 0, 1), 0.5) }), 0.5, 0.75 },
+    { "square a = 0", scene({ Placed(square, dvec3(0, 0, 1), 0.0) }), 1.0, 1.0 },
+  };
+  for (const Case& c : cases)
+  {
+    const double v = ShadowUnder(c.Scene, c.Attenuation);
+    std::printf("transmission, %s: %.4f (expected %.4f)\n", c.What, v, c.Expected);
+    EXPECT_NEAR(v, c.Expected, 0.03 * std::max(c.Expected, 0.01)) << c.What;
+  }
+}
+
+// Ambient occlusion under a translucent sphere: the rays that meet it cross it twice, so the
+// unoccluded fraction is 1 - (R / h)^2 (1 - (1 - a)^2).
+TEST(ShadowsBruteForce, AmbientOcclusionUnderATranslucentSphere)
+{
+  const double R = 1.0, h = 2.0, a = 0.5;
+  ReferenceScene scene;
+  scene.Meshes.push_back(Ground(8, 400.0));
+  scene.Meshes.push_back(Placed(Sphere(dvec3(0, 0, h), R, 256, 128), dvec3(0.0), a));
+  scene.Terms.Ambient = true;
+  scene.AOSamples = 256;
+  scene.AODistance = 1000.0;
+  RayService rays;
+  ASSERT_TRUE(rays.SetScene(scene));
+  double sum = 0.0;
+  const int points = 32;
+  for (int k = 0; k < points; ++k)
+  {
+    ShadePoint sp;
+    sp.P = dvec3(1e-3 * (k % 8), 1e-3 * (k / 8), 0.0);
+    sp.Error = dvec3(1e-6);
+    sp.Key = static_cast<uint64_t>(k);
+    float ao = -1.0f;
+    float* out = &ao;
+    RayCounts counts;
+    rays.ComputeVisibility(&sp, &out, 1, counts);
+    sum += ao;
+  }
+  const double expected = 1.0 - (R / h) * (R / h) * (1.0 - (1.0 - a) * (1.0 - a));
+  std::printf(
+    "AO under a translucent sphere (a = %.1f): %.4f (analytic %.4f)\n", a, sum / points, expected);
+  EXPECT_NEAR(sum / points, expected, 0.03 * expected);
+}

@@ -4,6 +4,7 @@
 #include "vtkShadingReferenceRenderer.h"
 #include "vtkVertexNormals.h"
 
+#include "vtkCubeSource.h"
 #include "vtkImageData.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyDataMapper.h"
@@ -262,4 +263,28 @@ TEST(MatchesReference, QuadMeshWithShadows)
       scene.AddLight(glm::dvec3(2.0, 1.0, 2.5), true, 8.0);
     },
     "quad ground + ball, shadows", 0);
+}
+
+// Translucent occluders (a box of opacity 0.4 and a square of 0.7, out of the picture) transmit
+// the same light in the pass and in the CPU reference, at every frequency and with AO.
+TEST(MatchesReference, TranslucentOccluders)
+{
+  auto setup = [](Scene& scene)
+  {
+    vtkSmartPointer<vtkActor> ground = AddMesh(scene, MakeSquare(glm::dvec3(0.0), 3.0, 1.0, 48));
+    ground->GetProperty()->SetAmbient(0.3);
+    vtkNew<vtkCubeSource> cube;
+    cube->SetCenter(-0.5, 0.0, 2.0);
+    cube->SetZLength(0.5);
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputConnection(cube->GetOutputPort());
+    tri->Update();
+    AddMesh(scene, tri->GetOutput())->GetProperty()->SetOpacity(0.4);
+    AddMesh(scene, MakeSquare(glm::dvec3(0.7, 0.2, 1.6), 0.4))->GetProperty()->SetOpacity(0.7);
+    scene.Renderer->SetAmbient(0.4, 0.4, 0.4);
+    scene.Renderer->UseShadowsOn();
+    scene.AddLight(glm::dvec3(0.3, -0.5, 4.0), true, 18.0);
+    scene.LookAt(glm::dvec3(0.0, -4.0, 1.0), glm::dvec3(0.0));
+  };
+  Check(setup, "translucent occluders", 4);
 }
