@@ -10,10 +10,12 @@
 #include "vtkShadingSceneReader.h"
 
 #include "vtkActor.h"
+#include "vtkDepthPeelingPass.h"
 #include "vtkInformation.h"
 #include "vtkInformationDoubleKey.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadingSettingChecks.h"
@@ -31,6 +33,9 @@ struct vtkBlinnPhongPass::Internals
   vtkBlinnPhongShaderBuilder Shaders;
   vtkBlinnPhongVisibilityStage Visibility;
   vtkRenderer* Renderer = nullptr;
+  // Depth peeling: the peeling pass put around the delegate's translucent step, and that step.
+  vtkSmartPointer<vtkDepthPeelingPass> Peeling;
+  vtkSmartPointer<vtkRenderPass> PeeledStep;
 };
 
 //------------------------------------------------------------------------------
@@ -231,6 +236,10 @@ vtkMTimeType vtkBlinnPhongPass::GetShaderStageMTime()
 void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Internal->Visibility.ReleaseGraphicsResources(w);
+  if (this->Internal->Peeling)
+  {
+    this->Internal->Peeling->ReleaseGraphicsResources(w);
+  }
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -255,6 +264,7 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   in.Lights.Update(ren, this);
   this->PlanFrame(ren);
   this->TraceVisibility(ren);
+  this->ConfigureDepthPeeling(ren);
 
   this->PreRender(s);
   this->DelegatePass->Render(s);
@@ -262,6 +272,43 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   this->PostRender(s);
   in.Visibility.EndFrame();
   in.Renderer = nullptr;
+}
+
+//------------------------------------------------------------------------------
+// As vtkOpenGLRenderer does without a pass: when the renderer asks for depth peeling, the
+// delegate's translucent step (a vtkRenderStepsPass's) renders through a vtkDepthPeelingPass
+// with the renderer's peel settings; else the step is put back. (Not vtkDualDepthPeelingPass:
+// under this pass, VTK 9.1's dual peeling lost the back layer where two translucent quads
+// overlap, order-independently but wrongly; classic peeling gives the back-to-front blend.)
+void vtkBlinnPhongPass::ConfigureDepthPeeling(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (!steps)
+  {
+    return;
+  }
+  vtkRenderPass* current = steps->GetTranslucentPass();
+  if (!ren->GetUseDepthPeeling())
+  {
+    if (in.Peeling && current == in.Peeling)
+    {
+      steps->SetTranslucentPass(in.PeeledStep);
+    }
+    return;
+  }
+  if (!in.Peeling)
+  {
+    in.Peeling = vtkSmartPointer<vtkDepthPeelingPass>::New();
+  }
+  if (current != in.Peeling)
+  {
+    in.PeeledStep = current;
+    in.Peeling->SetTranslucentPass(current);
+    steps->SetTranslucentPass(in.Peeling);
+  }
+  in.Peeling->SetMaximumNumberOfPeels(ren->GetMaximumNumberOfPeels());
+  in.Peeling->SetOcclusionRatio(ren->GetOcclusionRatio());
 }
 
 //------------------------------------------------------------------------------

@@ -72,6 +72,10 @@
  * GetShaderVariantKey() names them, GetNumberOfBVHBuilds() and GetNumberOfRaysLastFrame() count
  * the ray work.
  *
+ * Translucent props: with vtkRenderer::SetUseDepthPeeling(1) they render order-independently as in
+ * stock VTK (the delegate vtkRenderStepsPass's translucent step goes through a
+ * vtkDepthPeelingPass, with the renderer's MaximumNumberOfPeels and OcclusionRatio).
+ *
  * Props the mapper does not light (Lighting off, points and lines without normals, 2D actors,
  * text), PBR materials, selection renders and vtkLightingMapPass renders are left unchanged.
  * Lit points and lines (with normals) are shaded per fragment whatever the frequency.
@@ -318,6 +322,7 @@ private:
   void operator=(const vtkBlinnPhongPass&) = delete;
 
   void PlanFrame(vtkRenderer* ren);
+  void ConfigureDepthPeeling(vtkRenderer* ren);
   void TraceVisibility(vtkRenderer* ren);
 
   struct Internals;

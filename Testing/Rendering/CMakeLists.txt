@@ -7,7 +7,7 @@ find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
   TestShadingFigures.cxx TestPassEffects.cxx TestVisibilityCache.cxx
-  TestPassTransmission.cxx)
+  TestPassTransmission.cxx TestPassDepthPeeling.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
@@ -34,6 +34,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassEffects:Effects.*"
   "BlinnPhongPassVisibilityCache:VisibilityCache.*"
   "BlinnPhongPassTransmission:Transmission.*"
+  "BlinnPhongPassDepthPeeling:DepthPeeling.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
