@@ -275,11 +275,20 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
     this->Viewport[1] = y0;
     this->Viewport[2] = std::max(0, w);
     this->Viewport[3] = std::max(0, h);
-    for (PropLayout& l : this->Layouts)
+    // One layer of pixels for the opaque surfaces, then one per translucent mesh.
+    const size_t layer = static_cast<size_t>(this->Viewport[2]) * this->Viewport[3] * stride;
+    this->PixelLayers.assign(1, vtkShadingCore::RayService::AllMeshes);
+    for (size_t k = 0; k < this->Layouts.size(); ++k)
     {
-      l.Kind = Layout::Pixel;
+      this->Layouts[k].Kind = Layout::Pixel;
+      if (this->Rays->HasTransmission() && this->TracedOpacities[k] < 1.0)
+      {
+        this->PixelLayers[0] = vtkShadingCore::RayService::OpaqueMeshes;
+        this->Layouts[k].Offset = static_cast<int>(this->PixelLayers.size() * layer);
+        this->PixelLayers.push_back(static_cast<int32_t>(k));
+      }
     }
-    return static_cast<size_t>(this->Viewport[2]) * this->Viewport[3] * stride;
+    return this->PixelLayers.size() * layer;
   }
   size_t values = 0;
   this->VertexBase.assign(1, 0);
@@ -331,14 +340,17 @@ void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, Table* table, C
   const size_t stride = static_cast<size_t>(this->Stride);
   float* out = target.data();
   std::atomic<long long> points(0);
-  counters.Rays += TraceInBlocks(rays, 0, h,
-    [&](VisibilityBatch& batch, vtkIdType j0, vtkIdType j1)
+  const vtkIdType layers = static_cast<vtkIdType>(this->PixelLayers.size());
+  counters.Rays += TraceInBlocks(rays, 0, h * layers,
+    [&](VisibilityBatch& batch, vtkIdType r0, vtkIdType r1)
     {
       std::vector<glm::dvec3> origins(w), directions(w);
       std::vector<vtkShadingCore::PrimaryHit> hits(w);
       std::vector<int> column(w);
-      for (vtkIdType j = j0; j < j1; ++j)
+      for (vtkIdType r = r0; r < r1; ++r)
       {
+        // Row j of layer r / h: the opaque meshes, or one translucent mesh.
+        const vtkIdType j = r % h, layer = r / h;
         size_t n = 0;
         for (int i = 0; i < w; ++i)
         {
@@ -359,12 +371,13 @@ void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, Table* table, C
           column[n] = i;
           ++n;
         }
-        rays.TracePrimary(origins.data(), directions.data(), n, hits.data(), batch.Counts);
+        rays.TracePrimary(origins.data(), directions.data(), n, hits.data(), batch.Counts,
+          this->PixelLayers[layer]);
         for (size_t k = 0; k < n; ++k)
         {
           if (hits[k].Mesh >= 0)
           {
-            const size_t pix = static_cast<size_t>(j) * w + column[k];
+            const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
             const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
             batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
             ++points;

@@ -11,7 +11,11 @@
  * - Shading points at the frequency, laid out per prop in one float buffer: Face, one per
  *   triangle centroid; Vertex, two per vertex (n and -n, only the sides some triangle uses);
  *   Fragment, one per pixel of the viewport, found by batched primary rays through the pixel
- *   centres (the inverse composite projection, so any camera works).
+ *   centres (the inverse composite projection, so any camera works). With translucent meshes,
+ *   that layer's primary rays skip them (an opaque surface seen through a translucent one gets
+ *   its own visibility), and each translucent mesh has a pixel layer of its own whose rays hit
+ *   only it (per pixel, its nearest surface: the back faces of a closed translucent surface use
+ *   the visibility of its front faces).
  * - Traced in blocks of 256 points per thread (vtkSMPTools), uploaded as a buffer texture that
  *   every rewritten stage texelFetches; its size is checked against GL_MAX_TEXTURE_BUFFER_SIZE.
  *
@@ -131,6 +135,7 @@ private:
   std::vector<double> Opacities;       // of this frame's meshes
   std::vector<double> TracedOpacities; // of Traced (its occluders transmit 1 - a)
   std::vector<size_t> VertexBase;      // first point of each mesh in the Vertices table
+  std::vector<int32_t> PixelLayers;    // Fragment: the opaque meshes, then each translucent one
   vtkBlinnPhongVisibilityCache Cache;
   const std::vector<float>* UploadData = nullptr; // what goes to the GPU this frame, its stamp
   unsigned long long UploadStamp = 0;

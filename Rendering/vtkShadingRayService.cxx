@@ -144,6 +144,32 @@ void TransmissionFilter(const RTCFilterFunctionNArguments* args)
 }
 }
 
+// The context of a primary query in a scene with translucent meshes: which meshes it may hit.
+struct LayerContext
+{
+  RTCIntersectContext Context; // first: Embree hands the filter a pointer to it
+  const float* Opacity = nullptr;
+  int32_t Layer = RayService::AllMeshes;
+};
+
+// Intersection filter of every mesh of a scene with translucent meshes: rejects the hits of the
+// meshes outside the query's layer.
+void LayerFilter(const RTCFilterFunctionNArguments* args)
+{
+  const auto* lc = reinterpret_cast<const LayerContext*>(args->context);
+  for (unsigned int i = 0; i < args->N; ++i)
+  {
+    const unsigned int geom = RTCHitN_geomID(args->hit, args->N, i);
+    const bool keep = lc->Layer == RayService::AllMeshes ||
+      (lc->Layer == RayService::OpaqueMeshes ? !(lc->Opacity[geom] < 1.0f)
+                                             : geom == static_cast<unsigned int>(lc->Layer));
+    if (args->valid[i] == -1 && !keep)
+    {
+      args->valid[i] = 0;
+    }
+  }
+}
+
 bool RayService::Internals::EnsureDevice()
 {
   if (!this->Device)
@@ -218,10 +244,14 @@ void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
   {
     this->Report("This Embree has no filter functions: translucent occluders block all light.");
   }
-  else if (a < 1.0)
+  if (this->Transmission)
   {
-    rtcSetGeometryOccludedFilterFunction(geom, &TransmissionFilter);
-    this->Transmission = true;
+    // Translucent meshes transmit occlusion rays; primary rays may skip meshes (LayerContext).
+    rtcSetGeometryIntersectFilterFunction(geom, &LayerFilter);
+    if (a < 1.0)
+    {
+      rtcSetGeometryOccludedFilterFunction(geom, &TransmissionFilter);
+    }
   }
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(this->Scene, geom, static_cast<unsigned>(meshIndex));
@@ -263,6 +293,9 @@ bool RayService::SetScene(const ReferenceScene& scene)
     return false; // the device's error function has reported why
   }
   rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
+  in.Transmission = in.FilterSupported &&
+    std::any_of(scene.Meshes.begin(), scene.Meshes.end(),
+      [](const ReferenceMesh& m) { return m.Opacity < 1.0; });
   uint64_t vertexBase = 0;
   for (size_t k = 0; k < scene.Meshes.size(); ++k)
   {
@@ -671,7 +704,7 @@ bool MakePrimaryRay(const glm::dvec3& org, const glm::dvec3& dir, RTCRayHit& rh)
 }
 
 void RayService::TracePrimary(const glm::dvec3* origins, const glm::dvec3* directions, size_t n,
-  PrimaryHit* hits, RayCounts& counts) const
+  PrimaryHit* hits, RayCounts& counts, int32_t layer) const
 {
   const Internals& in = *this->Internal;
   std::fill(hits, hits + n, PrimaryHit());
@@ -695,9 +728,15 @@ void RayService::TracePrimary(const glm::dvec3* origins, const glm::dvec3* direc
     index.push_back(static_cast<uint32_t>(i));
   }
   counts.Primary += static_cast<long long>(rays.size());
-  TraceInChunks(rays,
+  LayerContext lc; // the filters of a scene with translucent meshes read it
+  rtcInitIntersectContext(&lc.Context);
+  lc.Opacity = in.Opacity.data();
+  lc.Layer = layer;
+  TraceInChunks(
+    rays,
     [&](RTCIntersectContext* ctx, RTCRayHit* first, unsigned int count)
-    { rtcIntersect1M(in.Scene, ctx, first, count, sizeof(RTCRayHit)); });
+    { rtcIntersect1M(in.Scene, ctx, first, count, sizeof(RTCRayHit)); },
+    &lc.Context);
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const RTCRayHit& rh = rays[r];

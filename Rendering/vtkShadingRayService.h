@@ -152,12 +152,18 @@ public:
   ShadePoint FragmentShadePoint(const PrimaryHit& hit, const glm::dvec3& eye, uint64_t key) const;
   ///@}
 
+  /// Which meshes a primary ray may hit (TracePrimary's `layer`; a mesh index: that mesh only).
+  static constexpr int32_t AllMeshes = -1;
+  static constexpr int32_t OpaqueMeshes = -2; ///< those with Opacity 1
+
   /**
    * `n` primary rays (origins and unit directions in world coordinates) traced at once with
-   * rtcIntersect1M: hits[i].Mesh is -1 where ray i missed or was not finite (skipped).
+   * rtcIntersect1M: hits[i].Mesh is -1 where ray i missed or was not finite (skipped). With
+   * translucent meshes in the scene, `layer` restricts what the rays hit (an intersection filter
+   * on every mesh of such scenes only); AllMeshes otherwise.
    */
   void TracePrimary(const glm::dvec3* origins, const glm::dvec3* directions, size_t n,
-    PrimaryHit* hits, RayCounts& counts) const;
+    PrimaryHit* hits, RayCounts& counts, int32_t layer = AllMeshes) const;
 
   /**
    * Number of visibility values per shading point: one per light when the scene has shadows,

@@ -127,3 +127,58 @@ TEST(Transmission, TranslucentOccludersPassOneMinusAlphaPerCrossing)
     }
   }
 }
+
+// Fragment: an opaque surface seen through a translucent one gets the visibility of its own
+// points, and the translucent surface its own. A directional light from above; an opaque square
+// at z = 2 shadows the left part of a translucent square (a = 0.5, at z = 1); seen obliquely,
+// that part lies in front of lit ground. There the pixel is a 0 + (1 - a) ground: (1 - a) of
+// the lit ground seen beside the translucent square (with one visibility per pixel it was 0).
+TEST(Transmission, FragmentSeesThroughTranslucentSurfaces)
+{
+  Scene s(200, 200);
+  vtkSmartPointer<vtkActor> ground = MakeActor(MakeSquare(glm::dvec3(-2.0, 0.0, 0.0), 3.0));
+  vtkSmartPointer<vtkActor> glass = MakeActor(MakeSquare(glm::dvec3(0.0, 0.0, 1.0), 1.0));
+  glass->SetScale(1.0, 0.5, 1.0);
+  glass->GetProperty()->SetOpacity(0.5);
+  vtkSmartPointer<vtkActor> roof = MakeActor(MakeSquare(glm::dvec3(-1.0, 0.0, 2.0), 0.5));
+  for (vtkActor* a : { ground.GetPointer(), glass.GetPointer(), roof.GetPointer() })
+  {
+    a->GetProperty()->SetAmbient(0.0);
+    a->GetProperty()->SetDiffuse(0.7);
+    a->GetProperty()->SetSpecular(0.0);
+    s.Renderer->AddActor(a);
+  }
+  s.Renderer->UseShadowsOn();
+  s.AddLight(glm::dvec3(0.0, 0.0, 1.0), false, 1.0);
+  s.LookAt(glm::dvec3(4.0, 0.0, 3.0), glm::dvec3(-0.75, 0.0, 1.0));
+  s.Pass->SetFrequency(vtkBlinnPhongPass::FRAGMENT);
+  const Image img = s.Render();
+  double behind = 0.0, beside = 0.0;
+  int nBehind = 0, nBeside = 0;
+  for (int j = 0; j < img.H; ++j)
+  {
+    for (int i = 0; i < img.W; ++i)
+    {
+      const glm::dvec3 p = s.Unproject(i, j, 1.0); // where the pixel crosses the glass plane
+      if (p.x < -0.6 && p.x > -0.9 && std::abs(p.y) < 0.4)
+      {
+        behind += img.At(i, j)[0];
+        ++nBehind;
+      }
+      else if (p.x < -0.6 && p.x > -0.9 && std::abs(p.y) > 0.6 && std::abs(p.y) < 0.9)
+      {
+        beside += img.At(i, j)[0];
+        ++nBeside;
+      }
+    }
+  }
+  ASSERT_GT(nBehind, 50);
+  ASSERT_GT(nBeside, 50);
+  behind /= nBehind;
+  beside /= nBeside;
+  std::printf("lit ground %.1f/255 beside the glass, %.1f/255 through its shadowed part "
+              "(ratio %.3f, expected 0.5)\n",
+    beside, behind, behind / beside);
+  EXPECT_GT(beside, 60.0);
+  EXPECT_NEAR(behind / beside, 0.5, 0.03);
+}
