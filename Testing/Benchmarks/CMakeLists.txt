@@ -40,3 +40,14 @@ if (VTKSHADING_BUILD_RENDERING_TESTS)
   add_test(NAME BenchBlinnPhongPassSmoke COMMAND vtkshading-bench-pass --quick)
   set_tests_properties(BenchBlinnPhongPassSmoke PROPERTIES LABELS "bench" TIMEOUT 300)
 endif ()
+
+# Shadows during a camera orbit with the visibility cache: frame time with shadows over the
+# shadow-free frame at each frequency, interleaved with an A/A control (issue 12).
+if (VTKSHADING_BUILD_RENDERING_TESTS)
+  add_executable(vtkshading-bench-cache BenchVisibilityCache.cxx)
+  target_link_libraries(vtkshading-bench-cache PRIVATE vtkShading::Shading
+    vtkshading_examples_common VTK::RenderingOpenGL2 VTK::FiltersSources)
+  vtk_module_autoinit(TARGETS vtkshading-bench-cache MODULES VTK::RenderingOpenGL2)
+  add_test(NAME BenchVisibilityCacheSmoke COMMAND vtkshading-bench-cache --quick)
+  set_tests_properties(BenchVisibilityCacheSmoke PROPERTIES LABELS "bench" TIMEOUT 300)
+endif ()

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * vtkshading-bench-cache: what shadows cost vtkBlinnPhongPass during a camera orbit, with the
+ * visibility cache (issue 12's measurement).
+ *
+ * Scene: an offscreen window (1920x1080, no multisampling), a vtkSphereSource at theta 280,
+ * phi 140 (~78 k triangles, point normals) over a ground square, two positional scene lights;
+ * the camera orbits 1 degree a frame (Azimuth on the same starting camera in every window).
+ *
+ * For each frequency, three windows of the same scene render interleaved, round by round, in
+ * one run: A (no shadows), S (shadows, the cache on) and A' (no shadows again: the A/A
+ * control). Each frame = Render() + WaitForCompletion(). After 3 warm-up rounds, N timed
+ * rounds; per run: the median frame of each window and the ratios S/A and A'/A. Repeated for
+ * R runs; the summary gives the median ratio over the runs and its min..max spread, the rays
+ * per shadowed frame (median) and the cached points, and the load average (the machine may be
+ * shared).
+ *
+ * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R]
+ *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
+ */
+#include "vtkBlinnPhongPass.h"
+#include "vtkShadingTiming.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using vtkShadingExamples::Median;
+using vtkShadingExamples::TimeMs;
+
+namespace
+{
+std::string LoadAverage()
+{
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+struct Options
+{
+  int W = 1920, H = 1080, Theta = 280, Rounds = 20, Runs = 3;
+};
+
+// One window of the benchmark scene with its own pass (and so its own cache).
+struct View
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkBlinnPhongPass> Pass;
+
+  View(const Options& o, int frequency, bool shadows)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(o.Theta);
+    sphere->SetPhiResolution(o.Theta / 2);
+    sphere->SetCenter(0.0, 0.0, 1.1);
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-3.0, -3.0, 0.0);
+    plane->SetPoint1(3.0, -3.0, 0.0);
+    plane->SetPoint2(-3.0, 3.0, 0.0);
+    plane->SetResolution(10, 10);
+    for (vtkAlgorithm* source :
+      { static_cast<vtkAlgorithm*>(sphere), static_cast<vtkAlgorithm*>(plane) })
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(source->GetOutputPort());
+      mapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.8, 0.6, 0.4);
+      actor->GetProperty()->SetSpecular(0.3);
+      actor->GetProperty()->SetSpecularPower(30.0);
+      this->Renderer->AddActor(actor);
+    }
+    const double positions[2][3] = { { 3.0, 2.0, 5.0 }, { -3.5, 1.0, 4.0 } };
+    for (const auto& p : positions)
+    {
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(true);
+      light->SetConeAngle(180.0);
+      light->SetPosition(p[0], p[1], p[2]);
+      light->SetIntensity(20.0);
+      this->Renderer->AddLight(light);
+    }
+    this->Renderer->AutomaticLightCreationOff();
+    this->Renderer->SetUseShadows(shadows);
+    this->Pass->SetDelegatePass(vtkNew<vtkRenderStepsPass>());
+    this->Pass->SetFrequency(frequency);
+    this->Renderer->SetPass(this->Pass);
+    vtkCamera* cam = this->Renderer->GetActiveCamera();
+    cam->SetPosition(0.0, -7.0, 4.5);
+    cam->SetFocalPoint(0.0, 0.0, 0.8);
+    cam->SetViewUp(0.0, 0.0, 1.0);
+    cam->SetClippingRange(1.0, 30.0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetSize(o.W, o.H);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  double Frame()
+  {
+    this->Renderer->GetActiveCamera()->Azimuth(1.0);
+    return TimeMs(
+      [this]
+      {
+        this->Window->Render();
+        this->Window->WaitForCompletion();
+      });
+  }
+};
+
+bool Parse(int argc, char** argv, Options& o)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const bool more = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--quick"))
+    {
+      o = Options{ 320, 180, 40, 2, 1 };
+    }
+    else if (!std::strcmp(argv[i], "--size") && more)
+    {
+      if (std::sscanf(argv[++i], "%dx%d", &o.W, &o.H) != 2 || o.W <= 0 || o.H <= 0)
+      {
+        return false;
+      }
+    }
+    else if (!std::strcmp(argv[i], "--rounds") && more)
+    {
+      o.Rounds = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--runs") && more)
+    {
+      o.Runs = std::max(1, std::atoi(argv[++i]));
+    }
+    else
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+int main(int argc, char** argv)
+{
+  Options o;
+  if (!Parse(argc, argv, o))
+  {
+    std::fprintf(stderr, "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R]\n", argv[0]);
+    return 2;
+  }
+  std::printf("vtkshading-bench-cache: %dx%d, sphere theta %d (~%d triangles) + ground, 2 point "
+              "lights, orbit 1 degree/frame, %d rounds x %d runs; load average %s\n",
+    o.W, o.H, o.Theta, 2 * o.Theta * (o.Theta / 2 - 2) + 200, o.Rounds, o.Runs,
+    LoadAverage().c_str());
+  bool ok = true;
+  for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
+  {
+    std::vector<double> shadowRatio, controlRatio;
+    std::vector<double> rays, cached;
+    for (int run = 0; run < o.Runs; ++run)
+    {
+      View plain(o, f, false), shadowed(o, f, true), control(o, f, false);
+      std::vector<double> a, s, c;
+      for (int round = -3; round < o.Rounds; ++round)
+      {
+        const double ta = plain.Frame(), ts = shadowed.Frame(), tc = control.Frame();
+        if (round >= 0)
+        {
+          a.push_back(ta);
+          s.push_back(ts);
+          c.push_back(tc);
+          rays.push_back(double(shadowed.Pass->GetNumberOfRaysLastFrame()));
+          cached.push_back(double(shadowed.Pass->GetNumberOfCachedShadingPointsLastFrame()));
+        }
+      }
+      shadowRatio.push_back(Median(s) / Median(a));
+      controlRatio.push_back(Median(c) / Median(a));
+      std::printf("  %-8s run %d: no shadows %.1f ms, shadows %.1f ms, A/A control %.1f ms "
+                  "(median frames); cache %lld bytes\n",
+        vtkBlinnPhongPass::GetFrequencyAsString(f), run + 1, Median(a), Median(s), Median(c),
+        static_cast<long long>(shadowed.Pass->GetCacheMemory()));
+      ok = ok && shadowed.Pass->GetNumberOfBVHBuilds() == 1;
+    }
+    auto range = [](const std::vector<double>& v)
+    {
+      return std::to_string(*std::min_element(v.begin(), v.end())).substr(0, 5) + ".." +
+        std::to_string(*std::max_element(v.begin(), v.end())).substr(0, 5);
+    };
+    std::printf("%-8s shadows / no shadows: %.3f (runs %s); A/A control %.3f (runs %s); "
+                "rays per orbit frame %.0f (median), cached points %.0f\n",
+      vtkBlinnPhongPass::GetFrequencyAsString(f), Median(shadowRatio), range(shadowRatio).c_str(),
+      Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(cached));
+  }
+  std::printf("load average at the end: %s\n", LoadAverage().c_str());
+  return ok ? 0 : 1;
+}
