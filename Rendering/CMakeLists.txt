@@ -11,6 +11,10 @@ add_library(vtkShadingRenderingCore STATIC
   vtkShadingSampling.h
   vtkShadingRayService.h
   vtkShadingRayService.cxx
+  vtkShadingPrimaryLayer.h
+  vtkShadingPrimaryLayer.cxx
+  vtkShadingTransmission.h
+  vtkShadingTransmission.cxx
   vtkShadingReference.h
   vtkShadingReference.cxx)
 set_target_properties(vtkShadingRenderingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

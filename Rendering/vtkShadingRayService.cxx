@@ -2,7 +2,9 @@
 #include "vtkShadingRayService.h"
 
 #include "vtkShadingFloat.h"
+#include "vtkShadingPrimaryLayer.h"
 #include "vtkShadingSampling.h"
+#include "vtkShadingTransmission.h"
 
 #include <embree3/rtcore.h>
 
@@ -93,81 +95,6 @@ void OnEmbreeError(void* user, RTCError code, const char* message)
       (message ? message : ""));
   }
 }
-
-// One surface crossing of a transmitting ray: the mesh and the distance.
-struct Crossing
-{
-  unsigned int Geometry;
-  float T;
-};
-
-// The context of a transmitting occlusion query: the mesh opacities and, per ray (its id), the
-// transmission so far and the crossings counted.
-struct TransmissionContext
-{
-  RTCIntersectContext Context; // first: Embree hands the filter a pointer to it
-  const float* Opacity = nullptr;
-  float* Transmission = nullptr;
-  std::vector<std::vector<Crossing>>* Crossed = nullptr;
-};
-
-// Occlusion filter of the translucent geometries: each new crossing multiplies the ray's
-// transmission by 1 - a and is rejected (the ray goes on); a ray that transmits nothing more is
-// occluded. Hits of one mesh at the same distance are one crossing: the same triangle reported
-// again (a high-quality BVH may) or the triangles that share the edge or vertex the ray meets.
-void TransmissionFilter(const RTCFilterFunctionNArguments* args)
-{
-  const auto* tc = reinterpret_cast<const TransmissionContext*>(args->context);
-  for (unsigned int i = 0; i < args->N; ++i)
-  {
-    if (args->valid[i] != -1)
-    {
-      continue;
-    }
-    const unsigned int geom = RTCHitN_geomID(args->hit, args->N, i);
-    const float t = RTCRayN_tfar(args->ray, args->N, i);
-    const unsigned int id = RTCRayN_id(args->ray, args->N, i);
-    std::vector<Crossing>& crossed = (*tc->Crossed)[id];
-    const bool counted = std::any_of(crossed.begin(), crossed.end(),
-      [&](const Crossing& c)
-      { return c.Geometry == geom && std::fabs(c.T - t) <= 1e-5f * std::max(c.T, t); });
-    if (!counted)
-    {
-      crossed.push_back(Crossing{ geom, t });
-      tc->Transmission[id] *= 1.0f - tc->Opacity[geom];
-    }
-    if (tc->Transmission[id] > 0.0f)
-    {
-      args->valid[i] = 0; // not occluded yet: look further
-    }
-  }
-}
-}
-
-// The context of a primary query in a scene with translucent meshes: which meshes it may hit.
-struct LayerContext
-{
-  RTCIntersectContext Context; // first: Embree hands the filter a pointer to it
-  const float* Opacity = nullptr;
-  int32_t Layer = RayService::AllMeshes;
-};
-
-// Intersection filter of every mesh of a scene with translucent meshes: rejects the hits of the
-// meshes outside the query's layer.
-void LayerFilter(const RTCFilterFunctionNArguments* args)
-{
-  const auto* lc = reinterpret_cast<const LayerContext*>(args->context);
-  for (unsigned int i = 0; i < args->N; ++i)
-  {
-    const unsigned int geom = RTCHitN_geomID(args->hit, args->N, i);
-    const bool keep = lc->Layer == RayService::AllMeshes ||
-      (lc->Layer == RayService::OpaqueMeshes ? !(lc->Opacity[geom] < 1.0f)
-                                             : geom == static_cast<unsigned int>(lc->Layer));
-    if (args->valid[i] == -1 && !keep)
-    {
-      args->valid[i] = 0;
-    }
-  }
 }
 
 bool RayService::Internals::EnsureDevice()
@@ -246,11 +173,11 @@ void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
   }
   if (this->Transmission)
   {
-    // Translucent meshes transmit occlusion rays; primary rays may skip meshes (LayerContext).
-    rtcSetGeometryIntersectFilterFunction(geom, &LayerFilter);
+    // Translucent meshes transmit occlusion rays; primary rays may skip meshes (PrimaryLayer).
+    rtcSetGeometryIntersectFilterFunction(geom, &PrimaryLayer::IntersectFilter);
     if (a < 1.0)
     {
-      rtcSetGeometryOccludedFilterFunction(geom, &TransmissionFilter);
+      rtcSetGeometryOccludedFilterFunction(geom, &TransmissionQuery::OcclusionFilter);
     }
   }
   rtcCommitGeometry(geom);
@@ -419,31 +346,6 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   }
 }
 
-// TraceInChunks with the transmission filter's context: `transmission[r]` is what ray r
-// (its id) carries through the translucent surfaces it crosses.
-template <typename Trace>
-void TraceTransmitting(
-  const float* opacity, std::vector<RTCRay>& rays, std::vector<float>& transmission, Trace&& trace)
-{
-  thread_local std::vector<std::vector<Crossing>> crossed;
-  transmission.assign(rays.size(), 1.0f);
-  if (crossed.size() < rays.size())
-  {
-    crossed.resize(rays.size());
-  }
-  for (size_t r = 0; r < rays.size(); ++r)
-  {
-    rays[r].id = static_cast<unsigned int>(r);
-    crossed[r].clear();
-  }
-  TransmissionContext tc;
-  rtcInitIntersectContext(&tc.Context);
-  tc.Opacity = opacity;
-  tc.Transmission = transmission.data();
-  tc.Crossed = &crossed;
-  TraceInChunks(rays, trace, &tc.Context);
-}
-
 RTCRay MakeOcclusionRay(const glm::dvec3& org, const glm::dvec3& dir, float tfar)
 {
   RTCRay ray;
@@ -506,19 +408,12 @@ void RayService::ComputeVisibility(
       });
   }
   // Every ray of the batch, then one rtcOccluded1M per chunk: Embree traces them in packets.
-  thread_local std::vector<float> transmission;
-  if (in.Transmission)
-  {
-    TraceTransmitting(in.Opacity.data(), rays, transmission,
-      [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
-      { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
-  }
-  else
-  {
-    TraceInChunks(rays,
-      [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
-      { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); });
-  }
+  thread_local TransmissionQuery transmission;
+  TraceInChunks(
+    rays,
+    [&](RTCIntersectContext* ctx, RTCRay* first, unsigned int count)
+    { rtcOccluded1M(in.Scene, ctx, first, count, sizeof(RTCRay)); },
+    in.Transmission ? transmission.Begin(rays, in.Opacity.data()) : nullptr);
   thread_local std::vector<float> open;
   open.assign(ao ? n : 0, 0.0f);
   for (size_t r = 0; r < rays.size(); ++r)
@@ -526,7 +421,7 @@ void RayService::ComputeVisibility(
     const OcclusionTarget& t = targets[r];
     // Embree sets tfar to -inf on a hit; else the ray carries its transmission (1: nothing).
     const float passed =
-      !(rays[r].tfar >= 0.0f) ? 0.0f : (in.Transmission ? transmission[r] : 1.0f);
+      !(rays[r].tfar >= 0.0f) ? 0.0f : (in.Transmission ? transmission.Transmission(r) : 1.0f);
     if (t.Slot >= 0)
     {
       ++counts.Shadow;
@@ -728,15 +623,12 @@ void RayService::TracePrimary(const glm::dvec3* origins, const glm::dvec3* direc
     index.push_back(static_cast<uint32_t>(i));
   }
   counts.Primary += static_cast<long long>(rays.size());
-  LayerContext lc; // the filters of a scene with translucent meshes read it
-  rtcInitIntersectContext(&lc.Context);
-  lc.Opacity = in.Opacity.data();
-  lc.Layer = layer;
+  PrimaryLayer query; // the filters of a scene with translucent meshes read it
   TraceInChunks(
     rays,
     [&](RTCIntersectContext* ctx, RTCRayHit* first, unsigned int count)
     { rtcIntersect1M(in.Scene, ctx, first, count, sizeof(RTCRayHit)); },
-    &lc.Context);
+    query.Begin(in.Opacity.data(), layer));
   for (size_t r = 0; r < rays.size(); ++r)
   {
     const RTCRayHit& rh = rays[r];

@@ -19,6 +19,7 @@
  *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
+#include "vtkShadingDisplay.h"
 #include "vtkShadingTiming.h"
 
 #include "vtkActor.h"
@@ -171,6 +172,7 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R]\n", argv[0]);
     return 2;
   }
+  void* display = vtkshade::OpenDisplay(); // one X connection for all the windows
   std::printf("vtkshading-bench-cache: %dx%d, sphere theta %d (~%d triangles) + ground, 2 point "
               "lights, orbit 1 degree/frame, %d rounds x %d runs; load average %s\n",
     o.W, o.H, o.Theta, 2 * o.Theta * (o.Theta / 2 - 2) + 200, o.Rounds, o.Runs,
@@ -215,5 +217,6 @@ int main(int argc, char** argv)
       Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(cached));
   }
   std::printf("load average at the end: %s\n", LoadAverage().c_str());
+  vtkshade::CloseDisplay(display);
   return ok ? 0 : 1;
 }

@@ -46,7 +46,7 @@ endif ()
 if (VTKSHADING_BUILD_RENDERING_TESTS)
   add_executable(vtkshading-bench-cache BenchVisibilityCache.cxx)
   target_link_libraries(vtkshading-bench-cache PRIVATE vtkShading::Shading
-    vtkshading_examples_common VTK::RenderingOpenGL2 VTK::FiltersSources)
+    vtkshading_examples_common VTK::RenderingOpenGL2 VTK::FiltersSources X11::X11)
   vtk_module_autoinit(TARGETS vtkshading-bench-cache MODULES VTK::RenderingOpenGL2)
   add_test(NAME BenchVisibilityCacheSmoke COMMAND vtkshading-bench-cache --quick)
   set_tests_properties(BenchVisibilityCacheSmoke PROPERTIES LABELS "bench" TIMEOUT 300)
