@@ -9,11 +9,11 @@
  *
  * For each frequency, three windows of the same scene render interleaved, round by round, in
  * one run: A (no shadows), S (shadows, the cache on) and A' (no shadows again: the A/A
- * control). Each frame = Render() + WaitForCompletion(). After 3 warm-up rounds, N timed
- * rounds; per run: the median frame of each window and the ratios S/A and A'/A. Repeated for
- * R runs; the summary gives the median ratio over the runs and its min..max spread, the rays
- * per shadowed frame (median) and the cached points, and the load average (the machine may be
- * shared).
+ * control), in an order that rotates each round. Each frame = Render() + WaitForCompletion(). After
+ * 3 warm-up rounds, N timed rounds; per run: the median frame of each window and the ratios S/A and
+ * A'/A. Repeated for R runs; the summary gives the median ratio over the runs and its min..max
+ * spread, the rays per shadowed frame (median) and the cached points, and the load average (the
+ * machine may be shared).
  *
  * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R]
  *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
@@ -188,7 +188,15 @@ int main(int argc, char** argv)
       std::vector<double> a, s, c;
       for (int round = -3; round < o.Rounds; ++round)
       {
-        const double ta = plain.Frame(), ts = shadowed.Frame(), tc = control.Frame();
+        // The order rotates round by round, so that no window always comes first.
+        View* order[3] = { &plain, &shadowed, &control };
+        std::rotate(order, order + (round + 3) % 3, order + 3);
+        double t[3];
+        for (View* v : order)
+        {
+          t[v == &plain ? 0 : (v == &shadowed ? 1 : 2)] = v->Frame();
+        }
+        const double ta = t[0], ts = t[1], tc = t[2];
         if (round >= 0)
         {
           a.push_back(ta);
