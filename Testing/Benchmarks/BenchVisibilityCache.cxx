@@ -209,9 +209,12 @@ int main(int argc, char** argv)
       shadowRatio.push_back(Median(s) / Median(a));
       controlRatio.push_back(Median(c) / Median(a));
       std::printf("  %-8s run %d: no shadows %.1f ms, shadows %.1f ms, A/A control %.1f ms "
-                  "(median frames); cache %lld bytes\n",
+                  "(median frames); cache %lld bytes; shader rewrites %lld / %lld / %lld\n",
         vtkBlinnPhongPass::GetFrequencyAsString(f), run + 1, Median(a), Median(s), Median(c),
-        static_cast<long long>(shadowed.Pass->GetCacheMemory()));
+        static_cast<long long>(shadowed.Pass->GetCacheMemory()),
+        static_cast<long long>(plain.Pass->GetNumberOfShaderBuilds()),
+        static_cast<long long>(shadowed.Pass->GetNumberOfShaderBuilds()),
+        static_cast<long long>(control.Pass->GetNumberOfShaderBuilds()));
       ok = ok && shadowed.Pass->GetNumberOfBVHBuilds() == 1;
     }
     auto range = [](const std::vector<double>& v)
