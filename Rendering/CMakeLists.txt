@@ -28,6 +28,7 @@ foreach (_glsl IN ITEMS
     vtkBlinnPhongModel
     vtkBlinnPhongFragmentDec
     vtkBlinnPhongFaceNormalFS
+    vtkBlinnPhongFace
     vtkBlinnPhongTriangleGS)
   vtk_encode_string(
     INPUT "glsl/${_glsl}.glsl"
@@ -47,6 +48,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingEnums.h
   SOURCES
     vtkShadingSceneReader.cxx
+    vtkBlinnPhongFaceBuffers.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
     vtkBlinnPhongShaderBuilder.cxx
@@ -55,6 +57,7 @@ vtk_module_add_module(vtkShading::Rendering
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
     vtkShadingSettingChecks.h
+    vtkBlinnPhongFaceBuffers.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
     vtkBlinnPhongMapperAccess.h

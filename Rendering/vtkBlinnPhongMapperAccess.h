@@ -10,7 +10,9 @@
 #ifndef vtkBlinnPhongMapperAccess_h
 #define vtkBlinnPhongMapperAccess_h
 
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 
 class vtkBlinnPhongMapperAccess : public vtkOpenGLPolyDataMapper
@@ -34,6 +36,26 @@ public:
   static bool IsStrips(vtkOpenGLPolyDataMapper* m, vtkOpenGLVertexArrayObject* vao)
   {
     return vao && (m->*(&vtkBlinnPhongMapperAccess::Primitives))[PrimitiveTriStrips].VAO == vao;
+  }
+  /// The index buffer of the triangles drawn with `vao` (triangles or strips), else null.
+  static vtkOpenGLIndexBufferObject* TriangleIBO(
+    vtkOpenGLPolyDataMapper* m, vtkOpenGLVertexArrayObject* vao)
+  {
+    vtkOpenGLHelper* prims = m->*(&vtkBlinnPhongMapperAccess::Primitives);
+    for (int p : { PrimitiveTris, PrimitiveTriStrips })
+    {
+      if (vao && prims[p].VAO == vao)
+      {
+        return prims[p].IBO;
+      }
+    }
+    return nullptr;
+  }
+  /// The VBO of a vertex attribute ("vertexMC", "scalarColor"), else null.
+  static vtkOpenGLVertexBufferObject* VBO(vtkOpenGLPolyDataMapper* m, const char* attribute)
+  {
+    vtkOpenGLVertexBufferObjectGroup* vbos = m->*(&vtkBlinnPhongMapperAccess::VBOs);
+    return vbos ? vbos->GetVBO(attribute) : nullptr;
   }
   static bool DrawingVerticesOrSelection(vtkOpenGLPolyDataMapper* m)
   {

@@ -2,6 +2,7 @@
 #include "vtkBlinnPhongPass.h"
 
 // The stages of a frame, in order (see ARCHITECTURE.md).
+#include "vtkBlinnPhongFaceBuffers.h"
 #include "vtkBlinnPhongLightUniforms.h"
 #include "vtkBlinnPhongScenePlan.h"
 #include "vtkBlinnPhongShaderBuilder.h"
@@ -30,6 +31,7 @@ struct vtkBlinnPhongPass::Internals
   std::string VariantKey;
   vtkBlinnPhongShaderBuilder Shaders;
   vtkBlinnPhongVisibilityStage Visibility;
+  vtkBlinnPhongFaceBuffers Faces; // Face without a geometry shader
   vtkRenderer* Renderer = nullptr;
 };
 
@@ -196,6 +198,7 @@ vtkMTimeType vtkBlinnPhongPass::GetShaderStageMTime()
 void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Internal->Visibility.ReleaseGraphicsResources(w);
+  this->Internal->Faces.ReleaseGraphicsResources(w);
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -226,6 +229,7 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   this->PostRender(s);
   in.Visibility.EndFrame();
+  in.Faces.EndFrame();
   in.Renderer = nullptr;
 }
 
@@ -285,7 +289,7 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
 {
   vtkBlinnPhongShaderBuilder::Sources s{ std::move(vs), std::move(gs), std::move(fs) };
   this->Internal->Shaders.PreReplace(
-    s, mapper, prop, this->Internal->Plan, this->Internal->Renderer);
+    s, mapper, prop, this->Internal->Plan, this->Internal->Renderer, this);
   vs = std::move(s.VS);
   gs = std::move(s.GS);
   fs = std::move(s.FS);
@@ -316,5 +320,9 @@ bool vtkBlinnPhongPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstra
   Internals& in = *this->Internal;
   in.Lights.Apply(program, prop, this->Falloff, this->MinimumDistance, this);
   in.Visibility.ApplyUniforms(program, mapper, prop, vao, this);
+  if (!in.Faces.Apply(program, mapper, vao, in.Renderer))
+  {
+    vtkErrorMacro("Face: the drawn triangles' buffers cannot be read by the fragment shader.");
+  }
   return true;
 }

@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBlinnPhongShaderBuilder.h"
 
+#include "vtkBlinnPhongFaceBuffers.h"
 #include "vtkBlinnPhongMapperAccess.h"
 
 #include "vtkActor.h"
 #include "vtkInformation.h"
 #include "vtkLightingMapPass.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 
 // The GLSL, encoded from glsl/*.glsl at build time (vtk_encode_string).
+#include "vtkBlinnPhongFace.h"
 #include "vtkBlinnPhongFaceNormalFS.h"
 #include "vtkBlinnPhongFragmentDec.h"
 #include "vtkBlinnPhongModel.h"
@@ -26,6 +29,11 @@ using vtkShadingCore::ShadingFrequency;
 
 namespace
 {
+bool NoGeometryShaders = false; // SimulateNoGeometryShaders
+
+// Marks where the Face fragment shader declares MCVCMatrix if VTK's own sources do not.
+const char* const kFaceMatrixTag = "//BP::FaceMatrix::Dec\n";
+
 // Substitute, and report whether the tag was there.
 bool Replace(std::string& s, const std::string& tag, const std::string& with)
 {
@@ -66,6 +74,19 @@ std::string Radiance(const vtkBlinnPhongScenePlan& plan, const std::string& ambi
 std::string Model(const vtkBlinnPhongScenePlan& plan)
 {
   return plan.Defines() + vtkBlinnPhongModel;
+}
+
+// The model and the Face functions (the face buffers' with `buffers`, their colours with
+// `colours`).
+std::string FaceModel(const vtkBlinnPhongScenePlan& plan, bool buffers, bool colours)
+{
+  std::string d;
+  if (buffers)
+  {
+    d = std::string(kFaceMatrixTag) + "#define BP_FACE_BUFFERS\n";
+    d += colours ? "#define BP_FACE_COLORS\n" : "";
+  }
+  return Model(plan) + d + vtkBlinnPhongFace;
 }
 
 // The uniforms the vertex and geometry stages declare before the model.
@@ -113,7 +134,8 @@ std::string vtkBlinnPhongShaderBuilder::Config::Key() const
 {
   std::ostringstream k;
   k << static_cast<int>(this->Frequency) << this->Triangles << this->PointNormals
-    << this->PointScalars << this->BackfacePower << this->EdgesGS << this->Variant;
+    << this->PointScalars << this->BackfacePower << this->EdgesGS << this->FaceBuffers
+    << this->Variant;
   return k.str();
 }
 
@@ -155,12 +177,38 @@ bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* ma
   {
     cfg.Frequency = ShadingFrequency::Fragment; // points, lines, custom geometry shaders
   }
+  cfg.FaceBuffers = cfg.Frequency == ShadingFrequency::Face && s.GS.empty() &&
+    vtkBlinnPhongFaceBuffers::CanRead(mapper, cfg.PointScalars);
   return true;
 }
 
 //------------------------------------------------------------------------------
+void vtkBlinnPhongShaderBuilder::SimulateNoGeometryShaders(bool on)
+{
+  NoGeometryShaders = on;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlinnPhongShaderBuilder::GeometryShaders(vtkRenderer* renderer)
+{
+  vtkOpenGLRenderWindow* win =
+    renderer ? vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) : nullptr;
+  if (NoGeometryShaders || !win)
+  {
+    return false;
+  }
+#ifdef GL_ES_VERSION_3_0
+  return false; // VTK 9.1 on OpenGL ES builds no geometry shader
+#else
+  int major = 0, minor = 0;
+  win->GetOpenGLVersion(major, minor);
+  return major > 3 || (major == 3 && minor >= 2);
+#endif
+}
+
+//------------------------------------------------------------------------------
 void vtkBlinnPhongShaderBuilder::PreReplace(Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
-  const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer)
+  const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer, vtkObject* owner)
 {
   this->Handling = false;
   this->PendingMiss = false;
@@ -170,6 +218,18 @@ void vtkBlinnPhongShaderBuilder::PreReplace(Sources& s, vtkAbstractMapper* mappe
   if (!this->Accepts(s, mapper, prop, renderer, cfg))
   {
     return;
+  }
+  const bool needsGS = s.GS.empty() && !cfg.FaceBuffers &&
+    (cfg.Frequency == ShadingFrequency::Face ||
+      (cfg.Frequency == ShadingFrequency::Vertex && !cfg.PointNormals));
+  if (needsGS && !GeometryShaders(renderer))
+  {
+    // The defined fallback: the model per fragment (a build, so once per shader variant).
+    vtkErrorWithObjectMacro(owner,
+      "This OpenGL context has no geometry shaders: "
+        << vtkShadingCore::FrequencyName(static_cast<int>(cfg.Frequency))
+        << " shading of this prop needs one; it is shaded at Fragment frequency instead.");
+    cfg.Frequency = ShadingFrequency::Fragment;
   }
   this->Handling = true;
   this->Current = cfg;
@@ -192,6 +252,10 @@ void vtkBlinnPhongShaderBuilder::PreReplace(Sources& s, vtkAbstractMapper* mappe
   else if (cfg.Frequency == ShadingFrequency::Vertex && cfg.PointNormals)
   {
     RewriteVertex(cfg, plan, s);
+  }
+  else if (cfg.FaceBuffers)
+  {
+    RewriteFace(cfg, plan, s);
   }
   else
   {
@@ -233,6 +297,12 @@ void vtkBlinnPhongShaderBuilder::PostReplace(Sources& s)
     Replace(s.FS, "vec3 normalVCVSOutput = normalize(normalVCVSOutput);",
       "vec3 normalVCVSOutput = bpSafeNormalize(normalVCVSOutput,"
       " gl_FrontFacing ? bpFaceNormalVC : -bpFaceNormalVC);");
+  }
+  if (this->Current.FaceBuffers)
+  {
+    // The fragment shader transforms the triangle's vertices as the vertex shader does.
+    const bool declared = s.FS.find("uniform mat4 MCVCMatrix;") != std::string::npos;
+    Replace(s.FS, kFaceMatrixTag, declared ? "" : "uniform mat4 MCVCMatrix;\n");
   }
   ++this->Builds;
 
@@ -355,6 +425,47 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
 }
 
 //------------------------------------------------------------------------------
+// Face frequency without a geometry shader: the fragment shader reads its triangle through
+// gl_PrimitiveID (vtkBlinnPhongFaceBuffers) and evaluates the model at the centroid with the face
+// normal, with the arithmetic of RewriteTriangles' geometry shader.
+void vtkBlinnPhongShaderBuilder::RewriteFace(
+  const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  Replace(s.FS, "//VTK::Light::Dec", FaceModel(plan, true, cfg.PointScalars) + "//VTK::Light::Dec");
+  if (cfg.PointScalars)
+  {
+    // one colour per triangle: the mean of its vertex colours
+    Replace(s.FS, "//VTK::Color::Impl",
+      "//VTK::Color::Impl\n"
+      "  vec4 bpFaceRGBA = bpFaceColor(gl_PrimitiveID);\n"
+      "  ambientColor = ambientIntensity * bpFaceRGBA.rgb;\n"
+      "  diffuseColor = diffuseIntensity * bpFaceRGBA.rgb;\n"
+      "  opacity = opacityUniform * bpFaceRGBA.a;\n");
+  }
+  std::string impl = "  {\n"
+                     "    // vtkBlinnPhongPass: Face, from this fragment's triangle\n"
+                     "    vec3 bpC;\n"
+                     "    vec3 bpFN;\n"
+                     "    bool bpBack = bpFaceGeometry(bpFaceVertexVC(gl_PrimitiveID, 0),"
+                     " bpFaceVertexVC(gl_PrimitiveID, 1), bpFaceVertexVC(gl_PrimitiveID, 2), bpC,"
+                     " bpFN);\n"
+                     "    float bpPower = bpPowerOf(";
+  impl += cfg.BackfacePower ? "bpBack ? specularPowerUniformBF : specularPowerUniform);\n"
+                            : "specularPowerUniform);\n";
+  impl += plan.Rays() ? "    int bpVisPoint = gl_PrimitiveID + bpVisPrimitiveOffset;\n"
+                      : "    int bpVisPoint = 0;\n";
+  impl += "    vec3 bpD;\n"
+          "    vec3 bpS;\n"
+          "    bpLightSums(bpC, bpFN, bpViewDirection(bpC, bpFN), bpPower, bpVisPoint, bpD, bpS);\n"
+          "    vec3 bpDiffuse = diffuseColor * bpD;\n"
+          "    gl_FragData[0] = vec4(" +
+    Radiance(plan, "bpAmbientVisibility(bpVisPoint)", "bpDiffuse", "specularColor * bpS") +
+    ", opacity);\n"
+    "  }\n";
+  Replace(s.FS, "//VTK::Light::Impl", impl);
+}
+
+//------------------------------------------------------------------------------
 // Face frequency, or Vertex frequency without point normals: the geometry shader evaluates the
 // model with the face normal, once at the centroid (Face) or at each vertex (Vertex).
 void vtkBlinnPhongShaderBuilder::RewriteTriangles(
@@ -365,7 +476,7 @@ void vtkBlinnPhongShaderBuilder::RewriteTriangles(
   {
     s.GS = vtkBlinnPhongTriangleGS;
   }
-  std::string dec = StageUniforms(cfg, cfg.PointScalars && !face) + Model(plan);
+  std::string dec = StageUniforms(cfg, cfg.PointScalars && !face) + FaceModel(plan, false, false);
   const std::string q = face ? "flat out " : "out ";
   dec += q + "vec3 bpDiffuseGSOutput;\n" + q + "vec3 bpSpecularGSOutput;\n";
   if (plan.AO)
@@ -376,18 +487,13 @@ void vtkBlinnPhongShaderBuilder::RewriteTriangles(
   {
     dec += "flat out vec4 bpFaceColorGSOutput;\n";
   }
-  std::string start = "  // vtkBlinnPhongPass: face normal (VC), facing the eye\n"
-                      "  vec3 bpP0 = vertexVCVSOutput[0].xyz;\n"
-                      "  vec3 bpP1 = vertexVCVSOutput[1].xyz;\n"
-                      "  vec3 bpP2 = vertexVCVSOutput[2].xyz;\n"
-                      "  vec3 bpC = (bpP0 + bpP1 + bpP2) / 3.0;\n"
-                      "  vec3 bpFN = cross(bpP1 - bpP0, bpP2 - bpP0);\n"
-                      "  float bpFL2 = dot(bpFN, bpFN);\n"
-                      "  bpFN = bpFL2 > 0.0 ? bpFN * inversesqrt(bpFL2) :"
-                      " bpViewDirection(bpC, vec3(0.0, 0.0, 1.0));\n"
-                      "  bool bpBack = cameraParallel == 1 ? bpFN.z < 0.0 : dot(bpFN, bpC) > 0.0;\n"
-                      "  if (bpBack) { bpFN = -bpFN; }\n"
-                      "  float bpPower = bpPowerOf(";
+  std::string start =
+    "  // vtkBlinnPhongPass: face normal (VC), facing the eye\n"
+    "  vec3 bpC;\n"
+    "  vec3 bpFN;\n"
+    "  bool bpBack = bpFaceGeometry(vertexVCVSOutput[0].xyz, vertexVCVSOutput[1].xyz,"
+    " vertexVCVSOutput[2].xyz, bpC, bpFN);\n"
+    "  float bpPower = bpPowerOf(";
   start += cfg.BackfacePower ? "bpBack ? specularPowerUniformBF : specularPowerUniform);\n"
                              : "specularPowerUniform);\n";
   start += "  vec3 bpD;\n"

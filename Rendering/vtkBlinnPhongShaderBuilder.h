@@ -16,8 +16,14 @@
  * - Fragment: the model per fragment with the interpolated normal;
  * - Vertex (with point normals): the model in the vertex shader for both sides, the sums
  *   interpolated (true Gouraud), the side picked with gl_FrontFacing;
- * - Triangles (Face, and Vertex without point normals): a geometry shader evaluates the model
- *   with the face normal, once at the centroid (Face) or at each vertex (Vertex).
+ * - Face (stock vtkOpenGLPolyDataMapper, no geometry shader of its own): the fragment shader
+ *   reads its triangle's vertices through gl_PrimitiveID (vtkBlinnPhongFaceBuffers) and
+ *   evaluates the model at the centroid with the face normal: one colour per triangle;
+ * - Triangles (Face of other mappers or with the mapper's edge geometry shader, and Vertex
+ *   without point normals): a geometry shader evaluates the model with the face normal, once at
+ *   the centroid (Face) or at each vertex (Vertex). Where the context has no geometry shaders
+ *   (OpenGL < 3.2, or SimulateNoGeometryShaders), these props are shaded at Fragment frequency
+ *   instead, with a vtkErrorMacro of the pass.
  *
  * Rewrites are memoized on (configuration, plan, incoming sources). Private to the pass.
  */
@@ -31,6 +37,7 @@
 #include <unordered_map>
 
 class vtkAbstractMapper;
+class vtkObject;
 class vtkProp;
 class vtkRenderer;
 
@@ -52,7 +59,8 @@ public:
     bool PointScalars = false;
     bool BackfacePower = false; ///< the FS declares specularPowerUniformBF
     bool EdgesGS = false;
-    std::string Variant; ///< the scene plan's key
+    bool FaceBuffers = false; ///< Face read through gl_PrimitiveID (no geometry shader)
+    std::string Variant;      ///< the scene plan's key
     std::string Key() const;
   };
 
@@ -61,18 +69,23 @@ public:
    * a stock polygonal mapper (others are left as VTK renders them).
    */
   void PreReplace(Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
-    const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer);
+    const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer, vtkObject* owner);
   /// vtkOpenGLRenderPass::PostReplaceShaderValues: the last substitutions of a rewritten build.
   void PostReplace(Sources& s);
 
   /// Shader programs built with this pass's rewrite (a variant built before does not count).
   vtkIdType GetNumberOfBuilds() const { return this->Builds; }
 
+  /// Test hook: every context is taken to have no geometry shaders (issue 16's fault).
+  static void SimulateNoGeometryShaders(bool on);
+
 private:
   bool Accepts(const Sources& s, vtkAbstractMapper* mapper, vtkProp* prop, vtkRenderer* renderer,
     Config& cfg) const;
+  static bool GeometryShaders(vtkRenderer* renderer);
   static void RewriteFragment(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteVertex(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
+  static void RewriteFace(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTriangles(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTrianglesFragment(
     const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);

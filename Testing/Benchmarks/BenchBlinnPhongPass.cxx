@@ -1,22 +1,31 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * vtkshading-bench-pass: frame time of vtkBlinnPhongPass at each frequency (Face, Vertex,
- * Fragment) against stock VTK rendering of the same scene (vtkProperty interpolation Phong,
- * Gouraud and Flat, no render pass), in one run and one render window.
+ * Fragment) against stock VTK rendering of the same scene (vtkProperty interpolation Flat,
+ * Gouraud and Phong, no render pass), in one process.
  *
- * Scene: an offscreen window (1920x1080, no multisampling), a vtkSphereSource at theta 1000,
- * phi 500 (~1 M triangles) with point normals from vtkVertexNormals, a specular material, three
- * positional scene lights (point lights, VTK attenuation) and one directional light, the camera
- * framing the sphere (ResetCamera). The pass uses SetFalloffToVTKAttenuation, so that both
- * renderers evaluate the same light attenuation.
+ * Three shapes (issue 14): 1920x1080 with ~1 M triangles, 256x256 with ~1 M triangles (vertex
+ * bound) and 1920x1080 with ~10 k triangles (fragment bound). Scene: an offscreen window (no
+ * multisampling), a vtkSphereSource (theta 1000 x phi 500, ~1 M triangles; theta 100 x phi 51,
+ * ~10 k) with point normals from vtkVertexNormals, a specular material, four positional scene
+ * lights (point lights, VTK attenuation), the camera framing the sphere (ResetCamera). The pass
+ * uses SetFalloffToVTKAttenuation, so that both renderers evaluate the same light attenuation.
  *
- * For each configuration: 3 warm-up frames (the first compiles the shaders), then N timed
- * frames, each = Render() followed by vtkRenderWindow::WaitForCompletion() (glFinish in
- * vtkOpenGLRenderWindow). Reported: median and min in ms, and the ratio of the median to the
- * median of stock Phong measured in the same run.
+ * One window per configuration, and stock Phong twice (the A/A control: the baseline against
+ * itself). After 3 warm-up frames each (the first compiles the shaders), each run times F
+ * rounds, and every round renders each configuration once (interleaved frame by frame, so that
+ * drifting load hits all alike); a frame = Render() + vtkRenderWindow::WaitForCompletion()
+ * (glFinish). Per run, a ratio = median frame time / median of its baseline in that run: Face
+ * against stock Flat, Vertex and Fragment against stock Phong, A/A = the second stock Phong
+ * window against the first. Reported per shape: each configuration's median and min over all
+ * rounds, and each ratio's median over the runs with its min and max.
  *
- * Usage: vtkshading-bench-pass [--quick] [--size WxH] [--frames N]
- *   --quick: ~100 k triangles, 640x360, 3 frames (the CTest smoke test). Run under xvfb-run -a.
+ * Usage: vtkshading-bench-pass [--quick] [--runs R] [--frames F] [--shape WxH:TRIS]... [--only K]
+ *   --quick: small shapes, 1 run of 2 rounds (the CTest smoke test). Run under xvfb-run -a.
+ *   --shape: replaces the default shapes, e.g. --shape 1920x1080:1000000 (TRIS picks the
+ *   sphere resolution: ~1 M -> 1000 x 500, else t x (t/2 + 1), about t^2 triangles).
+ *   --only K: renders configuration K (0..6, in the table's order) alone for F frames, no
+ *   ratios: for a profiler (perf record).
  */
 #include "vtkBlinnPhongPass.h"
 #include "vtkShadingDisplay.h"
@@ -40,10 +49,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,12 +92,60 @@ struct Config
   int Frequency;     // -1: stock VTK (no render pass), else vtkBlinnPhongPass::FrequencyType
 };
 
-struct Row
+// The configurations, in this order (the ratios below index them).
+enum ConfigIndex
 {
-  std::string Name;
-  double MedianMs, MinMs;
-  bool Lit; // the centre pixel of the last frame is not black
+  StockPhong,
+  StockPhongAA,
+  StockGouraud,
+  StockFlat,
+  PassFace,
+  PassVertex,
+  PassFragment,
+  NumberOfConfigs
 };
+
+const Config kConfigs[NumberOfConfigs] = {
+  { "stock VTK, Phong", VTK_PHONG, -1 },
+  { "stock VTK, Phong (A/A copy)", VTK_PHONG, -1 },
+  { "stock VTK, Gouraud", VTK_GOURAUD, -1 },
+  { "stock VTK, Flat", VTK_FLAT, -1 },
+  { "vtkBlinnPhongPass Face", VTK_PHONG, vtkBlinnPhongPass::FACE },
+  { "vtkBlinnPhongPass Vertex", VTK_PHONG, vtkBlinnPhongPass::VERTEX },
+  { "vtkBlinnPhongPass Fragment", VTK_PHONG, vtkBlinnPhongPass::FRAGMENT },
+};
+
+// A ratio: candidate against baseline, with the target of issue 14.
+struct Ratio
+{
+  const char* Name;
+  int Candidate, Baseline;
+  double Target;
+};
+const Ratio kRatios[] = {
+  { "A/A  stock Phong / stock Phong", StockPhongAA, StockPhong, 0.0 },
+  { "Face / stock Flat", PassFace, StockFlat, 1.00 },
+  { "Vertex / stock Phong", PassVertex, StockPhong, 0.85 },
+  { "Fragment / stock Phong", PassFragment, StockPhong, 0.95 },
+};
+
+struct Shape
+{
+  int Width, Height;
+  int Theta, Phi; // sphere resolution
+};
+
+// The sphere resolution for about `triangles` triangles (2 theta (phi - 2) + 2 theta of them).
+Shape MakeShape(int width, int height, long triangles)
+{
+  if (triangles >= 900000 && triangles <= 1100000)
+  {
+    return { width, height, 1000, 500 };
+  }
+  const int t =
+    std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(triangles)))));
+  return { width, height, t, std::max(3, t / 2 + 1) };
+}
 }
 
 // One configuration's window: its own mapper and actor on the shared mesh, lights and camera.
@@ -116,10 +175,12 @@ View MakeView(vtkPolyData* mesh, int width, int height, const Config& c)
   renderer->AddActor(actor);
   renderer->SetBackground(0.1, 0.1, 0.12);
   renderer->SetAmbient(0.2, 0.2, 0.2);
-  // Three positional scene lights (point lights: cone angle 180) and one directional light.
-  const double positions[3][3] = { { 2.5, 2.0, 3.0 }, { -3.0, 1.0, 2.5 }, { 0.5, -2.5, 3.5 } };
-  const double colours[3][3] = { { 1.0, 0.95, 0.9 }, { 0.6, 0.7, 1.0 }, { 1.0, 0.8, 0.6 } };
-  for (int l = 0; l < 3; ++l)
+  // Four positional scene lights (point lights: cone angle 180).
+  const double positions[4][3] = { { 2.5, 2.0, 3.0 }, { -3.0, 1.0, 2.5 }, { 0.5, -2.5, 3.5 },
+    { -1.0, 3.0, 2.0 } };
+  const double colours[4][3] = { { 1.0, 0.95, 0.9 }, { 0.6, 0.7, 1.0 }, { 1.0, 0.8, 0.6 },
+    { 1.0, 1.0, 1.0 } };
+  for (int l = 0; l < 4; ++l)
   {
     vtkNew<vtkLight> light;
     light->SetLightTypeToSceneLight();
@@ -129,16 +190,7 @@ View MakeView(vtkPolyData* mesh, int width, int height, const Config& c)
     light->SetFocalPoint(0.0, 0.0, 0.0);
     light->SetColor(colours[l][0], colours[l][1], colours[l][2]);
     light->SetAttenuationValues(1.0, 0.05, 0.02);
-    light->SetIntensity(0.8);
-    renderer->AddLight(light);
-  }
-  {
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToSceneLight();
-    light->SetPositional(false);
-    light->SetPosition(-1.0, 3.0, 2.0);
-    light->SetFocalPoint(0.0, 0.0, 0.0);
-    light->SetIntensity(0.5);
+    light->SetIntensity(l < 3 ? 0.8 : 0.5);
     renderer->AddLight(light);
   }
   renderer->GetActiveCamera()->SetPosition(0.0, 0.0, 5.0);
@@ -164,25 +216,196 @@ View MakeView(vtkPolyData* mesh, int width, int height, const Config& c)
   return v;
 }
 
+vtkSmartPointer<vtkPolyData> SphereMesh(const Shape& shape)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(shape.Theta);
+  sphere->SetPhiResolution(shape.Phi);
+  sphere->SetRadius(1.0);
+  sphere->GenerateNormalsOff();
+  vtkNew<vtkVertexNormals> normals;
+  normals->SetInputConnection(sphere->GetOutputPort());
+  normals->Update();
+  return normals->GetOutput();
+}
+
+double FrameMs(vtkRenderWindow* window)
+{
+  const auto t0 = Clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The table of one shape, and the checks (the centre pixel is lit, the pass rewrote shaders).
+bool Report(std::vector<View>& views, const std::vector<std::vector<double>>& all,
+  const std::vector<std::vector<double>>& ratios, const Shape& shape)
+{
+  std::printf("\n| %-28s | %10s | %10s |\n", "configuration", "median ms", "min ms");
+  std::printf("|%s|%s|%s|\n", std::string(30, '-').c_str(), std::string(12, '-').c_str(),
+    std::string(12, '-').c_str());
+  bool ok = true;
+  vtkIdType rewrites = 0;
+  vtkNew<vtkUnsignedCharArray> pixel;
+  for (size_t k = 0; k < views.size(); ++k)
+  {
+    std::printf("| %-28s | %10.2f | %10.2f |\n", kConfigs[k].Name.c_str(),
+      vtkShadingExamples::Median(all[k]), *std::min_element(all[k].begin(), all[k].end()));
+    views[k].Window->GetPixelData(
+      shape.Width / 2, shape.Height / 2, shape.Width / 2, shape.Height / 2, 0, pixel, 0);
+    const unsigned char* px = pixel->GetPointer(0);
+    if (!(px[0] > 30 || px[1] > 30 || px[2] > 30))
+    {
+      std::fprintf(stderr, "error: %s: the centre pixel is black\n", kConfigs[k].Name.c_str());
+      ok = false;
+    }
+    rewrites += views[k].Pass ? views[k].Pass->GetNumberOfShaderBuilds() : 0;
+  }
+  std::printf("\n| %-32s | %8s | %8s | %8s | %7s |\n", "ratio (per run: median/median)", "median",
+    "min", "max", "target");
+  std::printf("|%s|%s|%s|%s|%s|\n", std::string(34, '-').c_str(), std::string(10, '-').c_str(),
+    std::string(10, '-').c_str(), std::string(10, '-').c_str(), std::string(9, '-').c_str());
+  for (size_t q = 0; q < ratios.size(); ++q)
+  {
+    const auto mm = std::minmax_element(ratios[q].begin(), ratios[q].end());
+    char target[16] = "(1)";
+    if (kRatios[q].Target > 0.0)
+    {
+      std::snprintf(target, sizeof(target), "<= %.2f", kRatios[q].Target);
+    }
+    std::printf("| %-32s | %8.3f | %8.3f | %8.3f | %7s |\n", kRatios[q].Name,
+      vtkShadingExamples::Median(ratios[q]), *mm.first, *mm.second, target);
+  }
+  std::printf("(< 1: the pass is faster; shader rewrites by the pass: %lld; load average after: "
+              "%s)\n\n",
+    static_cast<long long>(rewrites), LoadAverage().c_str());
+  std::fflush(stdout);
+  if (rewrites < 1)
+  {
+    std::fprintf(stderr, "error: the pass rewrote no shader\n");
+    ok = false;
+  }
+  for (View& v : views)
+  {
+    v.Window->Finalize();
+  }
+  return ok;
+}
+
+// --only K: renders configuration K alone, F frames (for a profiler), and prints its median.
+bool ProfileOne(View& v, int k, int frames)
+{
+  std::vector<double> t;
+  for (int f = 0; f < frames; ++f)
+  {
+    t.push_back(FrameMs(v.Window));
+  }
+  std::printf("%s alone: median %.2f ms over %d frames\n", kConfigs[k].Name.c_str(),
+    vtkShadingExamples::Median(t), frames);
+  v.Window->Finalize();
+  return true;
+}
+
+// One shape: the windows, the interleaved runs, the table. Returns false on a failed check.
+bool BenchShape(const Shape& shape, int runs, int frames, int only, bool& printedRenderer)
+{
+  vtkSmartPointer<vtkPolyData> mesh = SphereMesh(shape);
+  if (!mesh->GetPointData()->GetNormals())
+  {
+    std::fprintf(stderr, "vtkVertexNormals produced no point normals\n");
+    return false;
+  }
+  std::vector<View> views;
+  for (int k = 0; k < NumberOfConfigs; ++k)
+  {
+    if (only < 0 || only == k)
+    {
+      views.push_back(MakeView(mesh, shape.Width, shape.Height, kConfigs[k]));
+    }
+  }
+  if (!printedRenderer)
+  {
+    std::printf("%s\n\n", RendererString(views[0].Window).c_str());
+    printedRenderer = true;
+  }
+  std::printf("## %dx%d, %lld triangles (sphere %dx%d, %lld points), 4 positional lights\n",
+    shape.Width, shape.Height, static_cast<long long>(mesh->GetNumberOfPolys()), shape.Theta,
+    shape.Phi, static_cast<long long>(mesh->GetNumberOfPoints()));
+  std::printf("load average before: %s\n", LoadAverage().c_str());
+  std::fflush(stdout);
+  if (only >= 0)
+  {
+    return ProfileOne(views[0], only, frames);
+  }
+  const int warmup = 3;
+  for (View& v : views)
+  {
+    for (int f = 0; f < warmup; ++f)
+    {
+      FrameMs(v.Window);
+    }
+  }
+  std::vector<std::vector<double>> all(views.size());
+  std::vector<std::vector<double>> ratios(std::size(kRatios));
+  for (int r = 0; r < runs; ++r)
+  {
+    std::vector<std::vector<double>> times(views.size());
+    for (int f = 0; f < frames; ++f)
+    {
+      for (size_t k = 0; k < views.size(); ++k)
+      {
+        times[k].push_back(FrameMs(views[k].Window));
+      }
+    }
+    for (size_t k = 0; k < views.size(); ++k)
+    {
+      all[k].insert(all[k].end(), times[k].begin(), times[k].end());
+    }
+    for (size_t q = 0; q < std::size(kRatios); ++q)
+    {
+      ratios[q].push_back(vtkShadingExamples::Median(times[kRatios[q].Candidate]) /
+        vtkShadingExamples::Median(times[kRatios[q].Baseline]));
+    }
+  }
+  return Report(views, all, ratios, shape);
+}
+
 int main(int argc, char* argv[])
 {
   bool quick = false;
-  int width = 1920, height = 1080, frames = 15;
-  bool sizeSet = false, framesSet = false;
+  int runs = 3, frames = 7, only = -1;
+  bool runsSet = false, framesSet = false;
+  std::vector<Shape> shapes;
   for (int i = 1; i < argc; ++i)
   {
+    int w = 0, h = 0;
+    long tris = 0;
     if (!std::strcmp(argv[i], "--quick"))
     {
       quick = true;
     }
-    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+    else if (!std::strcmp(argv[i], "--shape") && i + 1 < argc)
     {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 1 || height < 1)
+      if (std::sscanf(argv[++i], "%dx%d:%ld", &w, &h, &tris) != 3 || w < 1 || h < 1 || tris < 8)
       {
-        std::fprintf(stderr, "--size expects WxH, e.g. 1920x1080\n");
+        std::fprintf(stderr, "--shape expects WxH:TRIANGLES, e.g. 1920x1080:1000000\n");
         return 2;
       }
-      sizeSet = true;
+      shapes.push_back(MakeShape(w, h, tris));
+    }
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+    {
+      only = std::atoi(argv[++i]);
+      if (only < 0 || only >= NumberOfConfigs)
+      {
+        std::fprintf(stderr, "--only expects 0..%d\n", NumberOfConfigs - 1);
+        return 2;
+      }
+    }
+    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+    {
+      runs = std::max(1, std::atoi(argv[++i]));
+      runsSet = true;
     }
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
     {
@@ -191,23 +414,21 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--quick] [--size WxH] [--frames N]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--quick] [--runs R] [--frames F] [--shape WxH:TRIANGLES]... [--only K]\n",
+        argv[0]);
       return 2;
     }
   }
-  if (quick)
+  if (shapes.empty())
   {
-    if (!sizeSet)
-    {
-      width = 640;
-      height = 360;
-    }
-    if (!framesSet)
-    {
-      frames = 3;
-    }
+    shapes = quick ? std::vector<Shape>{ MakeShape(640, 360, 100000), MakeShape(128, 128, 100000),
+      MakeShape(640, 360, 2000) }
+                   : std::vector<Shape>{ MakeShape(1920, 1080, 1000000),
+                       MakeShape(256, 256, 1000000), MakeShape(1920, 1080, 10000) };
   }
-  const int warmup = 3;
+  runs = quick && !runsSet ? 1 : runs;
+  frames = quick && !framesSet ? 2 : frames;
 
   // Xvfb resets when its last client disconnects: hold one connection for the whole run.
   void* display = vtkshade::OpenDisplay();
@@ -216,120 +437,16 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "no X display (run under xvfb-run -a)\n");
     return 1;
   }
-
-  // The mesh: ~1 M triangles (quick: ~100 k), point normals from vtkVertexNormals.
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(quick ? 316 : 1000);
-  sphere->SetPhiResolution(quick ? 160 : 500);
-  sphere->SetRadius(1.0);
-  sphere->GenerateNormalsOff();
-  vtkNew<vtkVertexNormals> normals;
-  normals->SetInputConnection(sphere->GetOutputPort());
-  normals->Update();
-  vtkPolyData* mesh = normals->GetOutput();
-  if (!mesh->GetPointData()->GetNormals())
-  {
-    std::fprintf(stderr, "vtkVertexNormals produced no point normals\n");
-    vtkshade::CloseDisplay(display);
-    return 1;
-  }
-
-  const std::vector<Config> configs = {
-    { "stock VTK, Phong", VTK_PHONG, -1 },
-    { "stock VTK, Gouraud", VTK_GOURAUD, -1 },
-    { "stock VTK, Flat", VTK_FLAT, -1 },
-    { "vtkBlinnPhongPass Face", VTK_PHONG, vtkBlinnPhongPass::FACE },
-    { "vtkBlinnPhongPass Vertex", VTK_PHONG, vtkBlinnPhongPass::VERTEX },
-    { "vtkBlinnPhongPass Fragment", VTK_PHONG, vtkBlinnPhongPass::FRAGMENT },
-  };
-  // One window per configuration (same mesh, lights and camera), timed round-robin: every round
-  // renders each configuration once, so drifting machine load hits all of them alike.
-  std::vector<View> views;
-  for (const Config& c : configs)
-  {
-    views.push_back(MakeView(mesh, width, height, c));
-  }
-  vtkBlinnPhongPass* pass = views[3].Pass;
-
   std::printf("vtkshading-bench-pass\n");
   std::printf("CPU: %s\n", vtkShadingExamples::CPUModel().c_str());
-  std::printf("%s\n", RendererString(views[0].Window).c_str());
-  std::printf("load average at start: %s\n", LoadAverage().c_str());
-  std::printf("window %dx%d offscreen, no MSAA; mesh %lld points, %lld triangles (sphere %dx%d, "
-              "vtkVertexNormals point normals); lights: 3 positional + 1 directional\n",
-    width, height, static_cast<long long>(mesh->GetNumberOfPoints()),
-    static_cast<long long>(mesh->GetNumberOfPolys()), sphere->GetThetaResolution(),
-    sphere->GetPhiResolution());
-  std::printf("%d warm-up frames, then %d rounds of one timed frame per configuration; frame = "
-              "Render() + WaitForCompletion() (glFinish)\n",
-    warmup, frames);
-  std::fflush(stdout);
-
-  for (View& v : views)
+  std::printf("offscreen windows, no MSAA; %d runs x %d interleaved rounds per shape, 3 warm-up "
+              "frames; frame = Render() + WaitForCompletion() (glFinish)\n",
+    runs, frames);
+  bool ok = true, printedRenderer = false;
+  for (const Shape& shape : shapes)
   {
-    for (int f = 0; f < warmup; ++f)
-    {
-      v.Window->Render();
-      v.Window->WaitForCompletion();
-    }
-  }
-  std::vector<std::vector<double>> times(views.size());
-  for (int f = 0; f < frames; ++f)
-  {
-    for (size_t k = 0; k < views.size(); ++k)
-    {
-      const auto t0 = Clock::now();
-      views[k].Window->Render();
-      views[k].Window->WaitForCompletion();
-      times[k].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    }
-  }
-  std::vector<Row> rows;
-  vtkNew<vtkUnsignedCharArray> pixel;
-  vtkIdType rewrites = 0;
-  for (size_t k = 0; k < views.size(); ++k)
-  {
-    views[k].Window->GetPixelData(width / 2, height / 2, width / 2, height / 2, 0, pixel, 0);
-    const unsigned char* px = pixel->GetPointer(0);
-    const bool lit = px[0] > 30 || px[1] > 30 || px[2] > 30;
-    rows.push_back({ configs[k].Name, vtkShadingExamples::Median(times[k]),
-      *std::min_element(times[k].begin(), times[k].end()), lit });
-    rewrites += views[k].Pass ? views[k].Pass->GetNumberOfShaderBuilds() : 0;
-  }
-
-  const double base = rows[0].MedianMs;
-  std::printf(
-    "\n| %-28s | %10s | %10s | %9s |\n", "configuration", "median ms", "min ms", "x Phong");
-  std::printf("|%s|%s|%s|%s|\n", std::string(30, '-').c_str(), std::string(12, '-').c_str(),
-    std::string(12, '-').c_str(), std::string(11, '-').c_str());
-  for (const Row& r : rows)
-  {
-    std::printf("| %-28s | %10.2f | %10.2f | %9.2f |\n", r.Name.c_str(), r.MedianMs, r.MinMs,
-      r.MedianMs / base);
-  }
-  std::printf("('x Phong' = median / median of stock VTK Phong in this run; > 1 is slower)\n");
-  std::printf("shader rewrites by the pass: %lld\n", static_cast<long long>(rewrites));
-  std::printf("load average at end: %s\n", LoadAverage().c_str());
-
-  int status = 0;
-  for (const Row& r : rows)
-  {
-    if (!r.Lit)
-    {
-      std::fprintf(stderr, "error: %s: the centre pixel is black\n", r.Name.c_str());
-      status = 1;
-    }
-  }
-  (void)pass;
-  if (rewrites < 1)
-  {
-    std::fprintf(stderr, "error: the pass rewrote no shader\n");
-    status = 1;
-  }
-  for (View& v : views)
-  {
-    v.Window->Finalize();
+    ok = BenchShape(shape, runs, frames, only, printedRenderer) && ok;
   }
   vtkshade::CloseDisplay(display);
-  return status;
+  return ok ? 0 : 1;
 }
