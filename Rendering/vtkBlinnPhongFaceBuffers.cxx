@@ -40,6 +40,13 @@ bool vtkBlinnPhongFaceBuffers::CanRead(vtkAbstractMapper* mapper, bool colours)
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkBlinnPhongFaceBuffers::NumberOfTriangles(vtkAbstractMapper* mapper)
+{
+  vtkOpenGLPolyDataMapper* pdm = StockMapper(mapper);
+  return pdm ? vtkBlinnPhongMapperAccess::NumberOfTriangles(pdm) : 0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBlinnPhongFaceBuffers::Apply(vtkShaderProgram* program, vtkAbstractMapper* mapper,
   vtkOpenGLVertexArrayObject* vao, vtkRenderer* renderer)
 {

@@ -22,6 +22,7 @@
 #define vtkBlinnPhongFaceBuffers_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 class vtkAbstractMapper;
 class vtkOpenGLPolyDataMapper;
@@ -37,6 +38,8 @@ public:
   /// Whether the Face fragment shader can read `mapper`'s positions (and with `colours` its
   /// point colours): a stock vtkOpenGLPolyDataMapper whose VBOs have the layout it reads.
   static bool CanRead(vtkAbstractMapper* mapper, bool colours);
+  /// The triangles `mapper` draws (triangles and strips; 0 for other mappers).
+  static vtkIdType NumberOfTriangles(vtkAbstractMapper* mapper);
 
   /// Binds the index buffer drawn with `vao` and the mapper's VBOs for a program that reads
   /// them (bpFaceIndices); false if it reads them and they cannot be bound.

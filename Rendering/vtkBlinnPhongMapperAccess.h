@@ -51,6 +51,17 @@ public:
     }
     return nullptr;
   }
+  /// The triangles the mapper draws (its triangle and strip IBOs).
+  static vtkIdType NumberOfTriangles(vtkOpenGLPolyDataMapper* m)
+  {
+    vtkOpenGLHelper* prims = m->*(&vtkBlinnPhongMapperAccess::Primitives);
+    size_t indices = 0;
+    for (int p : { PrimitiveTris, PrimitiveTriStrips })
+    {
+      indices += prims[p].IBO ? prims[p].IBO->IndexCount : 0;
+    }
+    return static_cast<vtkIdType>(indices / 3);
+  }
   /// The VBO of a vertex attribute ("vertexMC", "scalarColor"), else null.
   static vtkOpenGLVertexBufferObject* VBO(vtkOpenGLPolyDataMapper* m, const char* attribute)
   {

@@ -21,6 +21,8 @@
 #include "vtkBlinnPhongTriangleGS.h"
 
 #include <cstring>
+#include <iterator>
+#include <regex>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -31,6 +33,12 @@ namespace
 {
 bool NoGeometryShaders = false; // SimulateNoGeometryShaders
 
+vtkIdType ViewportPixels(vtkRenderer* renderer)
+{
+  const int* size = renderer ? renderer->GetSize() : nullptr;
+  return size ? static_cast<vtkIdType>(size[0]) * size[1] : 0;
+}
+
 // Marks where the Face fragment shader declares MCVCMatrix if VTK's own sources do not.
 const char* const kFaceMatrixTag = "//BP::FaceMatrix::Dec\n";
 
@@ -40,15 +48,16 @@ bool Replace(std::string& s, const std::string& tag, const std::string& with)
   return vtkShaderProgram::Substitute(s, tag, with, false);
 }
 
-// The displayed colour from the terms the plan keeps (others are not in the source at all).
-std::string Radiance(const vtkBlinnPhongScenePlan& plan, const std::string& ambientVisibility,
-  const std::string& diffuse, const std::string& specular)
+// The unclamped sum of the terms the plan keeps (others are not in the source at all).
+std::string RadianceSum(const vtkBlinnPhongScenePlan& plan, const std::string& ambientVisibility,
+  const std::string& diffuse, const std::string& specular,
+  const std::string& ambientColor = "ambientColor")
 {
   std::vector<std::string> terms;
   if (plan.Ambient)
   {
     terms.push_back(
-      "ambientColor * bpAmbientLight" + (plan.AO ? " * " + ambientVisibility : std::string()));
+      ambientColor + " * bpAmbientLight" + (plan.AO ? " * " + ambientVisibility : std::string()));
   }
   if (plan.Lights > 0)
   {
@@ -62,12 +71,36 @@ std::string Radiance(const vtkBlinnPhongScenePlan& plan, const std::string& ambi
   {
     return "vec3(0.0)";
   }
-  std::string sum = "bpClamp01(" + terms[0];
+  std::string sum = terms[0];
   for (size_t i = 1; i < terms.size(); ++i)
   {
     sum += " + " + terms[i];
   }
-  return sum + ")";
+  return sum;
+}
+
+// The displayed colour: the sum clamped to [0, 1].
+std::string Radiance(const vtkBlinnPhongScenePlan& plan, const std::string& ambientVisibility,
+  const std::string& diffuse, const std::string& specular)
+{
+  return "bpClamp01(" + RadianceSum(plan, ambientVisibility, diffuse, specular) + ")";
+}
+
+// A region of generated code that PostReplace may swap (between two marker comments).
+std::string Region(const std::string& name, const std::string& code)
+{
+  return "//BP::" + name + "::Begin\n" + code + "//BP::" + name + "::End\n";
+}
+
+void SetRegion(std::string& s, const std::string& name, const std::string& code)
+{
+  const std::string begin = "//BP::" + name + "::Begin\n", end = "//BP::" + name + "::End\n";
+  const size_t b = s.find(begin);
+  const size_t e = b == std::string::npos ? b : s.find(end, b);
+  if (e != std::string::npos)
+  {
+    s.replace(b, e + end.size() - b, code);
+  }
 }
 
 // The model with the plan's defines in front.
@@ -177,8 +210,14 @@ bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* ma
   {
     cfg.Frequency = ShadingFrequency::Fragment; // points, lines, custom geometry shaders
   }
+  // Face: the geometry shader costs per fragment least (two flat colours), the fragment
+  // shader's own triangle per triangle least (llvmpipe assembles gl_PrimitiveID's primitives
+  // without vertex reuse, the geometry shader's as well, and runs the shader besides): the
+  // latter where triangles outnumber the viewport's pixels, or where there is no geometry shader.
   cfg.FaceBuffers = cfg.Frequency == ShadingFrequency::Face && s.GS.empty() &&
-    vtkBlinnPhongFaceBuffers::CanRead(mapper, cfg.PointScalars);
+    vtkBlinnPhongFaceBuffers::CanRead(mapper, cfg.PointScalars) &&
+    (!GeometryShaders(renderer) ||
+      vtkBlinnPhongFaceBuffers::NumberOfTriangles(mapper) > ViewportPixels(renderer));
   return true;
 }
 
@@ -233,6 +272,7 @@ void vtkBlinnPhongShaderBuilder::PreReplace(Sources& s, vtkAbstractMapper* mappe
   }
   this->Handling = true;
   this->Current = cfg;
+  this->CurrentPlan = plan;
 
   const std::string key = cfg.Key() + '\x1f' + s.VS + '\x1f' + s.GS + '\x1f' + s.FS;
   auto hit = this->PreCache.find(key);
@@ -290,6 +330,11 @@ void vtkBlinnPhongShaderBuilder::PostReplace(Sources& s)
     return;
   }
 
+  const Config& c = this->Current;
+  if (c.Frequency == ShadingFrequency::Vertex && c.PointNormals && !c.EdgesGS && !c.PointScalars)
+  {
+    PackVertex(this->CurrentPlan, s);
+  }
   // Fragment frequency: a zero-length interpolated normal falls back to the face normal (the
   // mapper negates the normal of back faces afterwards, hence the sign).
   if (this->Current.Frequency == ShadingFrequency::Fragment && this->Current.PointNormals)
@@ -356,10 +401,12 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
     vary.push_back({ "float", "bpAmbientVisFront" });
     vary.push_back({ "float", "bpAmbientVisBack" });
   }
+  std::string outDec;
   for (const auto& v : vary)
   {
-    dec += "out " + v.first + " " + v.second + "VSOutput;\n";
+    outDec += "out " + v.first + " " + v.second + "VSOutput;\n";
   }
+  dec += Region("OutDec", outDec);
   std::string impl =
     "  {\n"
     "    // vtkBlinnPhongPass: Blinn-Phong per vertex\n"
@@ -375,17 +422,25 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
   impl += plan.Rays() ? "    int bpVisFront = 2 * gl_VertexID;\n" : "    int bpVisFront = 0;\n";
   const std::string kd = cfg.PointScalars ? " * (diffuseIntensity * scalarColor.rgb)" : "";
   impl += "    vec3 bpDF;\n"
+          "    vec3 bpSF;\n"
           "    vec3 bpDB;\n"
+          "    vec3 bpSB;\n"
           "    bpLightSumsTwoSided(bpP, bpN, bpV, bpPowerF, bpPowerB, bpVisFront, bpVisFront + 1,"
-          " bpDF, bpSpecularFrontVSOutput, bpDB, bpSpecularBackVSOutput);\n"
-          "    bpDiffuseFrontVSOutput = bpDF" +
-    kd + ";\n    bpDiffuseBackVSOutput = bpDB" + kd + ";\n";
+          " bpDF, bpSF, bpDB, bpSB);\n";
   if (plan.AO)
   {
-    impl += "    bpAmbientVisFrontVSOutput = bpAmbientVisibility(bpVisFront);\n"
-            "    bpAmbientVisBackVSOutput = bpAmbientVisibility(bpVisFront + 1);\n";
+    impl += "    float bpAVF = bpAmbientVisibility(bpVisFront);\n"
+            "    float bpAVB = bpAmbientVisibility(bpVisFront + 1);\n";
   }
-  impl += "  }\n";
+  // The sums as varyings (Post may pack them into the two sides' colours, PackVertex).
+  std::string out;
+  for (size_t k = 0; k < vary.size(); ++k)
+  {
+    const char* local[] = { "bpDF", "bpSF", "bpDB", "bpSB", "bpAVF", "bpAVB" };
+    out +=
+      "    " + vary[k].second + "VSOutput = " + local[k] + (k % 2 == 0 && k < 4 ? kd : "") + ";\n";
+  }
+  impl += Region("Out", out) + "  }\n";
   Replace(s.VS, "//VTK::Light::Dec", dec + "//VTK::Light::Dec");
   Replace(s.VS, "//VTK::Light::Impl", impl + "//VTK::Light::Impl");
 
@@ -408,10 +463,8 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
   {
     fdec += "in " + v.first + " " + v.second + "VSOutput;\n";
   }
-  Replace(s.FS, "//VTK::Light::Dec", fdec + "//VTK::Light::Dec");
-  std::string fimpl = "  {\n"
-                      "    // vtkBlinnPhongPass: Gouraud\n"
-                      "    vec3 bpD = gl_FrontFacing ? bpDiffuseFrontVSOutput :"
+  Replace(s.FS, "//VTK::Light::Dec", Region("InDec", fdec) + "//VTK::Light::Dec");
+  std::string fimpl = "    vec3 bpD = gl_FrontFacing ? bpDiffuseFrontVSOutput :"
                       " bpDiffuseBackVSOutput;\n"
                       "    vec3 bpS = gl_FrontFacing ? bpSpecularFrontVSOutput :"
                       " bpSpecularBackVSOutput;\n";
@@ -421,7 +474,63 @@ void vtkBlinnPhongShaderBuilder::RewriteVertex(
              " bpAmbientVisBackVSOutput;\n";
   }
   fimpl += FragmentOutput(cfg, plan, cfg.PointScalars, "bpD", "bpAV", "specularColor * bpS");
-  Replace(s.FS, "//VTK::Light::Impl", fimpl);
+  Replace(s.FS, "//VTK::Light::Impl",
+    "  {\n"
+    "    // vtkBlinnPhongPass: Gouraud\n" +
+      Region("Gouraud", fimpl));
+}
+
+//------------------------------------------------------------------------------
+// Vertex frequency, after VTK's substitutions: where the fragment shader's colours are the
+// property's uniforms (no scalars, textures, back-face property or per-block override), the
+// vertex shader interpolates the two sides' unclamped displayed values (6 floats) instead of
+// their four sums (12): L = ka Ia [AO] + kd D + ks S is linear in D and S, so interpolating L
+// is interpolating the sums, up to rounding; the fragment shader picks a side and clamps.
+void vtkBlinnPhongShaderBuilder::PackVertex(const vtkBlinnPhongScenePlan& plan, Sources& s)
+{
+  const char* const colours[] = { "vec3 ambientColor = ambientIntensity * ambientColorUniform;",
+    "vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;",
+    "vec3 specularColor = specularIntensity * specularColorUniform;" };
+  for (const char* c : colours)
+  {
+    // Exactly one assignment (any of = *= += -= /=) to the colour: its declaration.
+    const std::string name = std::string(c).substr(5, std::string(c).find(" =") - 5);
+    const std::regex assigned("\\b" + name + "\\s*[-+*/]?=[^=]");
+    const auto n = std::distance(
+      std::sregex_iterator(s.FS.begin(), s.FS.end(), assigned), std::sregex_iterator());
+    if (s.FS.find(c) == std::string::npos || n != 1)
+    {
+      return; // colours from elsewhere: the sums stay separate
+    }
+  }
+  std::string uniforms =
+    plan.Ambient && s.VS.find("uniform vec3 bpAmbientLight;") == std::string::npos
+    ? "uniform vec3 bpAmbientLight;\n"
+    : "";
+  for (const char* u :
+    { "float ambientIntensity", "vec3 ambientColorUniform", "float diffuseIntensity",
+      "vec3 diffuseColorUniform", "float specularIntensity", "vec3 specularColorUniform" })
+  {
+    if (s.VS.find(std::string("uniform ") + u + ";") == std::string::npos)
+    {
+      uniforms += std::string("uniform ") + u + ";\n";
+    }
+  }
+  SetRegion(s.VS, "OutDec", uniforms + "out vec3 bpFrontVSOutput;\nout vec3 bpBackVSOutput;\n");
+  const std::string front =
+    RadianceSum(plan, "bpAVF", "(diffuseIntensity * diffuseColorUniform) * bpDF",
+      "(specularIntensity * specularColorUniform) * bpSF",
+      "(ambientIntensity * ambientColorUniform)");
+  const std::string back =
+    RadianceSum(plan, "bpAVB", "(diffuseIntensity * diffuseColorUniform) * bpDB",
+      "(specularIntensity * specularColorUniform) * bpSB",
+      "(ambientIntensity * ambientColorUniform)");
+  SetRegion(
+    s.VS, "Out", "    bpFrontVSOutput = " + front + ";\n    bpBackVSOutput = " + back + ";\n");
+  SetRegion(s.FS, "InDec", "in vec3 bpFrontVSOutput;\nin vec3 bpBackVSOutput;\n");
+  SetRegion(s.FS, "Gouraud",
+    "    gl_FragData[0] = vec4(bpClamp01(gl_FrontFacing ? bpFrontVSOutput : bpBackVSOutput),"
+    " opacity);\n  }\n");
 }
 
 //------------------------------------------------------------------------------

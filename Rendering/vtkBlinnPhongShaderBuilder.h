@@ -15,15 +15,18 @@
  * One function per frequency:
  * - Fragment: the model per fragment with the interpolated normal;
  * - Vertex (with point normals): the model in the vertex shader for both sides, the sums
- *   interpolated (true Gouraud), the side picked with gl_FrontFacing;
- * - Face (stock vtkOpenGLPolyDataMapper, no geometry shader of its own): the fragment shader
- *   reads its triangle's vertices through gl_PrimitiveID (vtkBlinnPhongFaceBuffers) and
+ *   interpolated (true Gouraud), the side picked with gl_FrontFacing; where the fragment
+ *   shader's colours are the property's uniforms, the two sides' unclamped displayed values are
+ *   interpolated instead (6 floats instead of 12, PackVertex);
+ * - Face of a stock vtkOpenGLPolyDataMapper (no geometry shader of its own) where its triangles
+ *   outnumber the viewport's pixels, or where the context has no geometry shaders: the fragment
+ *   shader reads its triangle's vertices through gl_PrimitiveID (vtkBlinnPhongFaceBuffers) and
  *   evaluates the model at the centroid with the face normal: one colour per triangle;
- * - Triangles (Face of other mappers or with the mapper's edge geometry shader, and Vertex
- *   without point normals): a geometry shader evaluates the model with the face normal, once at
- *   the centroid (Face) or at each vertex (Vertex). Where the context has no geometry shaders
- *   (OpenGL < 3.2, or SimulateNoGeometryShaders), these props are shaded at Fragment frequency
- *   instead, with a vtkErrorMacro of the pass.
+ * - Triangles (Face otherwise, and Vertex without point normals): a geometry shader evaluates the
+ * model with the face normal, once at the centroid (Face) or at each vertex (Vertex). Where the
+ * context has no geometry shaders (OpenGL < 3.2, or SimulateNoGeometryShaders), Face of other
+ * mappers and Vertex without point normals are shaded at Fragment frequency instead, with a
+ * vtkErrorMacro of the pass.
  *
  * Rewrites are memoized on (configuration, plan, incoming sources). Private to the pass.
  */
@@ -85,6 +88,7 @@ private:
   static bool GeometryShaders(vtkRenderer* renderer);
   static void RewriteFragment(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteVertex(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
+  static void PackVertex(const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteFace(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTriangles(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTrianglesFragment(
@@ -96,6 +100,7 @@ private:
   bool Handling = false; // the build between Pre and Post is one this pass rewrites
   bool PendingMiss = false;
   Config Current;
+  vtkBlinnPhongScenePlan CurrentPlan;
   vtkIdType Builds = 0;
 };
 

@@ -163,7 +163,8 @@ void bpLightSums(vec3 p, vec3 n, vec3 v, float power, int visPoint, out vec3 D, 
 
 // bpLightSums for both sides of a vertex at once, n (front) and -n (back), with their own powers
 // and visibility points: the light geometry is computed once, and each light lights at most one
-// side. The same values as two bpLightSums calls.
+// side, so its terms are evaluated once, for that side (n and n.l negated for the back). The
+// same values as two bpLightSums calls.
 void bpLightSumsTwoSided(vec3 p, vec3 n, vec3 v, float powerF, float powerB, int visFront,
   int visBack, out vec3 DF, out vec3 SF, out vec3 DB, out vec3 SB)
 {
@@ -180,19 +181,26 @@ void bpLightSumsTwoSided(vec3 p, vec3 n, vec3 v, float powerF, float powerB, int
       continue;
     }
     float nl = dot(n, l);
-    if (nl > 0.0)
+    bool front = nl > 0.0;
+    if (!(front || -nl > 0.0))
     {
-#ifdef BP_SHADOWS
-      atten *= bpVisibilityAt(visFront, i);
-#endif
-      bpAddLight(i, n, l, v, nl, atten, powerF, DF, SF);
+      continue; // n.l = 0 (or NaN): neither side
     }
-    else if (-nl > 0.0)
-    {
 #ifdef BP_SHADOWS
-      atten *= bpVisibilityAt(visBack, i);
+    atten *= bpVisibilityAt(front ? visFront : visBack, i);
 #endif
-      bpAddLight(i, -n, l, v, -nl, atten, powerB, DB, SB);
+    vec3 d = vec3(0.0);
+    vec3 s = vec3(0.0);
+    bpAddLight(i, front ? n : -n, l, v, front ? nl : -nl, atten, front ? powerF : powerB, d, s);
+    if (front)
+    {
+      DF += d;
+      SF += s;
+    }
+    else
+    {
+      DB += d;
+      SB += s;
     }
   }
   DF = min(DF, vec3(1.0e30));

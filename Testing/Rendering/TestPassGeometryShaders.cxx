@@ -46,12 +46,12 @@ struct NoGeometryShaders
   ~NoGeometryShaders() { vtkBlinnPhongShaderBuilder::SimulateNoGeometryShaders(false); }
 };
 
-// A lit sphere (point normals with `normals`) at the given frequency; returns its actor.
-vtkSmartPointer<vtkActor> LitSphere(Scene& scene, int frequency, bool normals)
+// A lit sphere (point normals with `normals`; theta x (theta/2 + 2)) at the given frequency.
+vtkSmartPointer<vtkActor> LitSphere(Scene& scene, int frequency, bool normals, int theta = 12)
 {
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(12);
-  sphere->SetPhiResolution(8);
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(theta / 2 + 2);
   sphere->SetGenerateNormals(normals);
   sphere->Update();
   vtkSmartPointer<vtkActor> actor = MakeActor(sphere->GetOutput());
@@ -82,26 +82,15 @@ int MaxDiff(const Image& a, const Image& b)
   }
   return worst;
 }
-}
 
-// Face of a stock mapper builds no geometry shader, and every pixel (triangle edges included)
-// has the colour of the triangle stock VTK rasterizes there: each triangle of VTK's own id image
-// is exactly one colour of the Face image.
-TEST(GeometryShaders, FaceNeedsNoneAndRasterizesAsStockVTK)
+// The id image of stock VTK (no pass): each cell of the actor's mesh a flat red level c + 1.
+Image IdImage(Scene& scene, vtkActor* actor)
 {
-  Scene scene(200, 200);
-  vtkSmartPointer<vtkActor> actor = LitSphere(scene, vtkBlinnPhongPass::FACE, true);
-  const Image shaded = scene.Render();
-  ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(actor)));
-  EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(actor)), "");
-
-  // The id image: each cell a unique flat colour, no lighting, no pass.
   vtkPolyData* pd = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
   vtkNew<vtkPolyData> ids;
   ids->ShallowCopy(pd);
   vtkNew<vtkUnsignedCharArray> colors;
   colors->SetNumberOfComponents(3);
-  ASSERT_LT(ids->GetNumberOfCells(), 250);
   for (vtkIdType c = 0; c < ids->GetNumberOfCells(); ++c)
   {
     colors->InsertNextTuple3(static_cast<double>(c + 1), 0.0, 0.0);
@@ -116,49 +105,103 @@ TEST(GeometryShaders, FaceNeedsNoneAndRasterizesAsStockVTK)
   actor->GetProperty()->SetAmbient(1.0);
   actor->GetProperty()->SetDiffuse(0.0);
   scene.UsePass(false);
-  const Image idImg = scene.Render();
-
-  std::map<int, std::map<int, int>> coloursOf; // id -> (packed colour -> pixels)
-  int covered = 0;
-  for (int j = 0; j < idImg.H; ++j)
-  {
-    for (int i = 0; i < idImg.W; ++i)
-    {
-      const int id = idImg.At(i, j)[0];
-      EXPECT_EQ(id == 0, shaded.IsBackground(i, j)) << "coverage differs at " << i << "," << j;
-      if (id == 0)
-      {
-        continue;
-      }
-      const unsigned char* p = shaded.At(i, j);
-      ++coloursOf[id][(p[0] << 16) | (p[1] << 8) | p[2]];
-      ++covered;
-    }
-  }
-  EXPECT_GT(covered, 3000);
-  EXPECT_GT(coloursOf.size(), 40u);
-  for (const auto& t : coloursOf)
-  {
-    EXPECT_EQ(t.second.size(), 1u) << "triangle " << t.first - 1 << " has several colours";
-  }
+  return scene.Render();
 }
 
-// Without geometry shaders Face of a stock mapper is unchanged: the same image, no error.
-TEST(GeometryShaders, FaceWithoutGeometryShadersIsUnchanged)
+// id -> (packed colour -> pixels) of `img` over the pixels of the id image; with `interior`,
+// only pixels whose 3 x 3 neighbourhood has one id.
+std::map<int, std::map<int, int>> ColoursPerTriangle(
+  const Image& ids, const Image& img, bool interior)
 {
-  Scene reference(160, 160);
-  LitSphere(reference, vtkBlinnPhongPass::FACE, true);
-  const Image expected = reference.Render();
+  std::map<int, std::map<int, int>> out;
+  for (int j = 1; j + 1 < ids.H; ++j)
+  {
+    for (int i = 1; i + 1 < ids.W; ++i)
+    {
+      const int id = ids.At(i, j)[0];
+      bool inside = id != 0;
+      for (int d = 0; d < 9 && inside && interior; ++d)
+      {
+        inside = ids.At(i + d % 3 - 1, j + d / 3 - 1)[0] == id;
+      }
+      if (inside)
+      {
+        const unsigned char* p = img.At(i, j);
+        ++out[id][(p[0] << 16) | (p[1] << 8) | p[2]];
+      }
+    }
+  }
+  return out;
+}
+}
+
+// Without geometry shaders, Face of a stock mapper reads its triangle in the fragment shader:
+// no error, no geometry shader, every pixel (triangle edges included) the colour of the
+// triangle stock VTK rasterizes there, one colour per triangle, and the geometry shader's colour
+// of that triangle (within rounding).
+TEST(GeometryShaders, FaceWithoutGeometryShadersRasterizesAsStockVTK)
+{
+  Scene reference(200, 200);
+  vtkSmartPointer<vtkActor> gsActor = LitSphere(reference, vtkBlinnPhongPass::FACE, true);
+  const Image withGS = reference.Render();
+  EXPECT_NE(ProgramSources::GeometrySource(MapperOf(gsActor)), ""); // 96 triangles, 40000 px
 
   NoGeometryShaders simulated;
-  Scene scene(160, 160);
+  Scene scene(200, 200);
   vtkNew<vtkShadingTest::MessageCatcher> catcher;
   catcher->Watch(scene.Pass);
   vtkSmartPointer<vtkActor> actor = LitSphere(scene, vtkBlinnPhongPass::FACE, true);
-  const Image img = scene.Render();
+  const Image shaded = scene.Render();
   EXPECT_TRUE(catcher->Errors.empty());
+  ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(actor)));
   EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(actor)), "");
-  EXPECT_EQ(MaxDiff(img, expected), 0);
+
+  const Image ids = IdImage(scene, actor);
+  int covered = 0;
+  for (int j = 0; j < ids.H; ++j)
+  {
+    for (int i = 0; i < ids.W; ++i)
+    {
+      EXPECT_EQ(ids.At(i, j)[0] == 0, shaded.IsBackground(i, j)) << "coverage at " << i << "," << j;
+      covered += ids.At(i, j)[0] != 0;
+    }
+  }
+  EXPECT_GT(covered, 3000);
+  const auto all = ColoursPerTriangle(ids, shaded, false);
+  const auto gsInterior = ColoursPerTriangle(ids, withGS, true);
+  EXPECT_GT(all.size(), 40u);
+  for (const auto& t : all)
+  {
+    ASSERT_EQ(t.second.size(), 1u) << "triangle " << t.first - 1 << " has several colours";
+    const int c = t.second.begin()->first;
+    auto g = gsInterior.find(t.first);
+    if (g == gsInterior.end())
+    {
+      continue; // no interior pixel
+    }
+    for (const auto& gc : g->second)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_LE(std::abs(((c >> (8 * k)) & 255) - ((gc.first >> (8 * k)) & 255)), 1)
+          << "triangle " << t.first - 1;
+      }
+    }
+  }
+}
+
+// With geometry shaders, Face reads its triangle in the fragment shader only where triangles
+// outnumber the viewport's pixels (there it costs least); elsewhere the geometry shader.
+TEST(GeometryShaders, FaceReadsItsTriangleWhereTrianglesOutnumberPixels)
+{
+  for (int size : { 64, 256 })
+  {
+    Scene scene(size, size);
+    vtkSmartPointer<vtkActor> actor = LitSphere(scene, vtkBlinnPhongPass::FACE, true, 100);
+    scene.Render(); // 10000 triangles: more than 64 x 64 pixels, fewer than 256 x 256
+    ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(actor)));
+    EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(actor)).empty(), size == 64) << size;
+  }
 }
 
 // Vertex frequency without point normals needs a geometry shader (the face normal at each
