@@ -68,6 +68,23 @@ vtkSmartPointer<vtkActor> LitSphere(Scene& scene, int frequency, bool normals, i
   return actor;
 }
 
+// A lit sphere rendered without geometry shaders (simulated), the pass's errors caught.
+struct WithoutGeometryShaders
+{
+  WithoutGeometryShaders(int size, int frequency, bool normals)
+    : View(size, size)
+  {
+    this->Catcher->Watch(this->View.Pass);
+    this->Actor = LitSphere(this->View, frequency, normals);
+    this->Img = this->View.Render();
+  }
+  NoGeometryShaders Simulated; // first: on before the scene renders
+  Scene View;
+  vtkNew<vtkShadingTest::MessageCatcher> Catcher;
+  vtkSmartPointer<vtkActor> Actor;
+  Image Img;
+};
+
 vtkOpenGLPolyDataMapper* MapperOf(vtkActor* actor)
 {
   return vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper());
@@ -146,17 +163,13 @@ TEST(GeometryShaders, FaceWithoutGeometryShadersRasterizesAsStockVTK)
   const Image withGS = reference.Render();
   EXPECT_NE(ProgramSources::GeometrySource(MapperOf(gsActor)), ""); // 96 triangles, 40000 px
 
-  NoGeometryShaders simulated;
-  Scene scene(200, 200);
-  vtkNew<vtkShadingTest::MessageCatcher> catcher;
-  catcher->Watch(scene.Pass);
-  vtkSmartPointer<vtkActor> actor = LitSphere(scene, vtkBlinnPhongPass::FACE, true);
-  const Image shaded = scene.Render();
-  EXPECT_TRUE(catcher->Errors.empty());
-  ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(actor)));
-  EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(actor)), "");
+  WithoutGeometryShaders run(200, vtkBlinnPhongPass::FACE, true);
+  const Image& shaded = run.Img;
+  EXPECT_TRUE(run.Catcher->Errors.empty());
+  ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(run.Actor)));
+  EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(run.Actor)), "");
 
-  const Image ids = IdImage(scene, actor);
+  const Image ids = IdImage(run.View, run.Actor);
   int covered = 0;
   for (int j = 0; j < ids.H; ++j)
   {
@@ -219,16 +232,11 @@ TEST(GeometryShaders, MissingGeometryShadersGiveAnErrorAndFragmentShading)
   const Image expected = fragment.Render();
   ASSERT_GT(MaxDiff(vertexImg, expected), 0); // the two frequencies differ on this sphere
 
-  NoGeometryShaders simulated;
-  Scene scene(160, 160);
-  vtkNew<vtkShadingTest::MessageCatcher> catcher;
-  catcher->Watch(scene.Pass);
-  vtkSmartPointer<vtkActor> actor = LitSphere(scene, vtkBlinnPhongPass::VERTEX, false);
-  const Image img = scene.Render();
-  ASSERT_EQ(catcher->Errors.size(), 1u);
-  EXPECT_TRUE(catcher->ErrorContains("no geometry shaders"));
-  EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(actor)), "");
-  EXPECT_EQ(MaxDiff(img, expected), 0);
-  scene.Render(); // the fallback is built once: no error per frame
-  EXPECT_EQ(catcher->Errors.size(), 1u);
+  WithoutGeometryShaders run(160, vtkBlinnPhongPass::VERTEX, false);
+  ASSERT_EQ(run.Catcher->Errors.size(), 1u);
+  EXPECT_TRUE(run.Catcher->ErrorContains("no geometry shaders"));
+  EXPECT_EQ(ProgramSources::GeometrySource(MapperOf(run.Actor)), "");
+  EXPECT_EQ(MaxDiff(run.Img, expected), 0);
+  run.View.Render(); // the fallback is built once: no error per frame
+  EXPECT_EQ(run.Catcher->Errors.size(), 1u);
 }
