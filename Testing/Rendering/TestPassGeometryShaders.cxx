@@ -10,6 +10,7 @@
 
 #include "vtkCellData.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSphereSource.h"
@@ -47,14 +48,26 @@ struct NoGeometryShaders
 };
 
 // A lit sphere (point normals with `normals`; theta x (theta/2 + 2)) at the given frequency.
-vtkSmartPointer<vtkActor> LitSphere(Scene& scene, int frequency, bool normals, int theta = 12)
+vtkSmartPointer<vtkActor> LitSphere(
+  Scene& scene, int frequency, bool normals, int theta = 12, bool scalars = false)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(theta);
   sphere->SetPhiResolution(theta / 2 + 2);
   sphere->SetGenerateNormals(normals);
   sphere->Update();
-  vtkSmartPointer<vtkActor> actor = MakeActor(sphere->GetOutput());
+  vtkPolyData* pd = sphere->GetOutput();
+  if (scalars) // point colours (RGBA8): Face shades each triangle with their mean
+  {
+    vtkNew<vtkUnsignedCharArray> c;
+    c->SetNumberOfComponents(3);
+    for (vtkIdType k = 0; k < pd->GetNumberOfPoints(); ++k)
+    {
+      c->InsertNextTuple3(60.0 + (k * 37) % 190, 60.0 + (k * 91) % 190, 200.0);
+    }
+    pd->GetPointData()->SetScalars(c);
+  }
+  vtkSmartPointer<vtkActor> actor = MakeActor(pd);
   actor->GetProperty()->SetColor(0.8, 0.5, 0.3);
   actor->GetProperty()->SetAmbient(0.1);
   actor->GetProperty()->SetDiffuse(0.7);
@@ -71,11 +84,11 @@ vtkSmartPointer<vtkActor> LitSphere(Scene& scene, int frequency, bool normals, i
 // A lit sphere rendered without geometry shaders (simulated), the pass's errors caught.
 struct WithoutGeometryShaders
 {
-  WithoutGeometryShaders(int size, int frequency, bool normals)
+  WithoutGeometryShaders(int size, int frequency, bool normals, bool scalars = false)
     : View(size, size)
   {
     this->Catcher->Watch(this->View.Pass);
-    this->Actor = LitSphere(this->View, frequency, normals);
+    this->Actor = LitSphere(this->View, frequency, normals, 12, scalars);
     this->Img = this->View.Render();
   }
   NoGeometryShaders Simulated; // first: on before the scene renders
@@ -156,14 +169,15 @@ std::map<int, std::map<int, int>> ColoursPerTriangle(
 // no error, no geometry shader, every pixel (triangle edges included) the colour of the
 // triangle stock VTK rasterizes there, one colour per triangle, and the geometry shader's colour
 // of that triangle (within rounding).
-TEST(GeometryShaders, FaceWithoutGeometryShadersRasterizesAsStockVTK)
+void CheckFaceWithoutGeometryShaders(bool scalars)
 {
   Scene reference(200, 200);
-  vtkSmartPointer<vtkActor> gsActor = LitSphere(reference, vtkBlinnPhongPass::FACE, true);
+  vtkSmartPointer<vtkActor> gsActor =
+    LitSphere(reference, vtkBlinnPhongPass::FACE, true, 12, scalars);
   const Image withGS = reference.Render();
   EXPECT_NE(ProgramSources::GeometrySource(MapperOf(gsActor)), ""); // 96 triangles, 40000 px
 
-  WithoutGeometryShaders run(200, vtkBlinnPhongPass::FACE, true);
+  WithoutGeometryShaders run(200, vtkBlinnPhongPass::FACE, true, scalars);
   const Image& shaded = run.Img;
   EXPECT_TRUE(run.Catcher->Errors.empty());
   ASSERT_TRUE(ProgramSources::HasProgram(MapperOf(run.Actor)));
@@ -201,6 +215,18 @@ TEST(GeometryShaders, FaceWithoutGeometryShadersRasterizesAsStockVTK)
       }
     }
   }
+}
+
+TEST(GeometryShaders, FaceWithoutGeometryShadersRasterizesAsStockVTK)
+{
+  CheckFaceWithoutGeometryShaders(false);
+}
+
+// The same with point colours: each triangle the mean of its vertices' colours, read by the
+// fragment shader from the mapper's colour VBO.
+TEST(GeometryShaders, FaceWithoutGeometryShadersWithPointColours)
+{
+  CheckFaceWithoutGeometryShaders(true);
 }
 
 // With geometry shaders, Face reads its triangle in the fragment shader only where triangles
