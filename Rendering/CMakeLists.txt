@@ -32,6 +32,7 @@ foreach (_glsl IN ITEMS
     vtkBlinnPhongModel
     vtkBlinnPhongFragmentDec
     vtkBlinnPhongFaceNormalFS
+    vtkBlinnPhongFace
     vtkBlinnPhongTriangleGS)
   vtk_encode_string(
     INPUT "glsl/${_glsl}.glsl"
@@ -51,6 +52,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingEnums.h
   SOURCES
     vtkShadingSceneReader.cxx
+    vtkBlinnPhongFaceBuffers.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
     vtkBlinnPhongShaderBuilder.cxx
@@ -60,6 +62,7 @@ vtk_module_add_module(vtkShading::Rendering
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
     vtkShadingSettingChecks.h
+    vtkBlinnPhongFaceBuffers.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
     vtkBlinnPhongMapperAccess.h

@@ -2,6 +2,7 @@
 #include "vtkBlinnPhongPass.h"
 
 // The stages of a frame, in order (see ARCHITECTURE.md).
+#include "vtkBlinnPhongFaceBuffers.h"
 #include "vtkBlinnPhongLightUniforms.h"
 #include "vtkBlinnPhongScenePlan.h"
 #include "vtkBlinnPhongShaderBuilder.h"
@@ -32,6 +33,7 @@ struct vtkBlinnPhongPass::Internals
   std::string VariantKey;
   vtkBlinnPhongShaderBuilder Shaders;
   vtkBlinnPhongVisibilityStage Visibility;
+  vtkBlinnPhongFaceBuffers Faces; // Face without a geometry shader
   vtkRenderer* Renderer = nullptr;
   // Depth peeling: the peeling pass put around the delegate's translucent step, and that step.
   vtkSmartPointer<vtkDepthPeelingPass> Peeling;
@@ -240,6 +242,7 @@ void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->Internal->Peeling->ReleaseGraphicsResources(w);
   }
+  this->Internal->Faces.ReleaseGraphicsResources(w);
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -271,6 +274,7 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   this->PostRender(s);
   in.Visibility.EndFrame();
+  in.Faces.EndFrame();
   in.Renderer = nullptr;
 }
 
@@ -372,7 +376,7 @@ bool vtkBlinnPhongPass::PreReplaceShaderValues(
 {
   vtkBlinnPhongShaderBuilder::Sources s{ std::move(vs), std::move(gs), std::move(fs) };
   this->Internal->Shaders.PreReplace(
-    s, mapper, prop, this->Internal->Plan, this->Internal->Renderer);
+    s, mapper, prop, this->Internal->Plan, this->Internal->Renderer, this);
   vs = std::move(s.VS);
   gs = std::move(s.GS);
   fs = std::move(s.FS);
@@ -403,5 +407,9 @@ bool vtkBlinnPhongPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstra
   Internals& in = *this->Internal;
   in.Lights.Apply(program, prop, this->Falloff, this->MinimumDistance, this);
   in.Visibility.ApplyUniforms(program, mapper, prop, vao, this);
+  if (!in.Faces.Apply(program, mapper, vao, in.Renderer))
+  {
+    vtkErrorMacro("Face: the drawn triangles' buffers cannot be read by the fragment shader.");
+  }
   return true;
 }

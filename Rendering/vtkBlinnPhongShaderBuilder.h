@@ -15,9 +15,18 @@
  * One function per frequency:
  * - Fragment: the model per fragment with the interpolated normal;
  * - Vertex (with point normals): the model in the vertex shader for both sides, the sums
- *   interpolated (true Gouraud), the side picked with gl_FrontFacing;
- * - Triangles (Face, and Vertex without point normals): a geometry shader evaluates the model
- *   with the face normal, once at the centroid (Face) or at each vertex (Vertex).
+ *   interpolated (true Gouraud), the side picked with gl_FrontFacing; where the fragment
+ *   shader's colours are the property's uniforms, the two sides' unclamped displayed values are
+ *   interpolated instead (6 floats instead of 12, PackVertex);
+ * - Face of a stock vtkOpenGLPolyDataMapper (no geometry shader of its own) where its triangles
+ *   outnumber the viewport's pixels, or where the context has no geometry shaders: the fragment
+ *   shader reads its triangle's vertices through gl_PrimitiveID (vtkBlinnPhongFaceBuffers) and
+ *   evaluates the model at the centroid with the face normal: one colour per triangle;
+ * - Triangles (Face otherwise, and Vertex without point normals): a geometry shader evaluates the
+ * model with the face normal, once at the centroid (Face) or at each vertex (Vertex). Where the
+ * context has no geometry shaders (OpenGL < 3.2, or SimulateNoGeometryShaders), Face of other
+ * mappers and Vertex without point normals are shaded at Fragment frequency instead, with a
+ * vtkErrorMacro of the pass.
  *
  * Rewrites are memoized on (configuration, plan, incoming sources). Private to the pass.
  */
@@ -31,6 +40,7 @@
 #include <unordered_map>
 
 class vtkAbstractMapper;
+class vtkObject;
 class vtkProp;
 class vtkRenderer;
 
@@ -52,7 +62,8 @@ public:
     bool PointScalars = false;
     bool BackfacePower = false; ///< the FS declares specularPowerUniformBF
     bool EdgesGS = false;
-    std::string Variant; ///< the scene plan's key
+    bool FaceBuffers = false; ///< Face read through gl_PrimitiveID (no geometry shader)
+    std::string Variant;      ///< the scene plan's key
     std::string Key() const;
   };
 
@@ -61,18 +72,24 @@ public:
    * a stock polygonal mapper (others are left as VTK renders them).
    */
   void PreReplace(Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
-    const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer);
+    const vtkBlinnPhongScenePlan& plan, vtkRenderer* renderer, vtkObject* owner);
   /// vtkOpenGLRenderPass::PostReplaceShaderValues: the last substitutions of a rewritten build.
   void PostReplace(Sources& s);
 
   /// Shader programs built with this pass's rewrite (a variant built before does not count).
   vtkIdType GetNumberOfBuilds() const { return this->Builds; }
 
+  /// Test hook: every context is taken to have no geometry shaders (issue 16's fault).
+  static void SimulateNoGeometryShaders(bool on);
+
 private:
   bool Accepts(const Sources& s, vtkAbstractMapper* mapper, vtkProp* prop, vtkRenderer* renderer,
     Config& cfg) const;
+  static bool GeometryShaders(vtkRenderer* renderer);
   static void RewriteFragment(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteVertex(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
+  static void PackVertex(const vtkBlinnPhongScenePlan& plan, Sources& s);
+  static void RewriteFace(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTriangles(const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
   static void RewriteTrianglesFragment(
     const Config& cfg, const vtkBlinnPhongScenePlan& plan, Sources& s);
@@ -83,6 +100,7 @@ private:
   bool Handling = false; // the build between Pre and Post is one this pass rewrites
   bool PendingMiss = false;
   Config Current;
+  vtkBlinnPhongScenePlan CurrentPlan;
   vtkIdType Builds = 0;
 };
 

@@ -6,7 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType Filt
 find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
-  TestShadingFigures.cxx TestPassEffects.cxx TestVisibilityCache.cxx
+  TestShadingFigures.cxx TestPassEffects.cxx TestPassGeometryShaders.cxx TestVisibilityCache.cxx
   TestPassTransmission.cxx TestPassDepthPeeling.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
@@ -35,6 +35,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassVisibilityCache:VisibilityCache.*"
   "BlinnPhongPassTransmission:Transmission.*"
   "BlinnPhongPassDepthPeeling:DepthPeeling.*"
+  "BlinnPhongPassGeometryShaders:GeometryShaders.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
