@@ -21,6 +21,7 @@ vtk_module_add_module(vtkShading::Filters
     vtkVertexNormalsAccumulate.h
     vtkVertexNormalsCellNormals.h
     vtkVertexNormalsPoints.h
+    vtkVertexNormalsSMP.h
     vtkVertexNormalsTopology.h)
 vtk_module_link(vtkShading::Filters PRIVATE vtkShadingNormalsCore)
 # Determinism: no contraction into FMA, so every thread and inlined copy rounds the same way.

@@ -21,7 +21,9 @@
 // The filter runs in stages, each in its own file:
 //   1. input validation (here): points and faces are needed, vertex and line cells are ignored;
 //   2. points (vtkVertexNormalsPoints): finite check and bounds in one parallel pass;
-//   3. topology (vtkVertexNormalsTopology): chunks of cells and blocks of points, cached;
+//   3. topology (vtkVertexNormalsTopology): every cell array checked (offsets and ids), chunks of
+//      cells and blocks of points; cached on the cell arrays, their offsets and connectivity
+//      arrays, the poly data's own MTime and the number of points;
 //   4. accumulation (vtkVertexNormalsAccumulate): per block, face normals and weights summed in
 //      cell order, then each sum normalised or replaced by the fallback;
 //   5. output assembly (here), with the optional cell normals (vtkVertexNormalsCellNormals).
@@ -36,6 +38,8 @@ using namespace vtkVertexNormalsPrivate;
 // The cells of a validated input.
 struct InputCells
 {
+  vtkCellArray* Verts = nullptr;
+  vtkCellArray* Lines = nullptr;
   vtkCellArray* Polys = nullptr;
   vtkCellArray* Strips = nullptr;
   vtkIdType NumPoints = 0;
@@ -65,8 +69,17 @@ InputProblem ValidateInput(vtkPolyData* input, InputCells& cells)
   {
     return InputProblem::NoFaces;
   }
+  cells.Verts = input->GetVerts();
+  cells.Lines = input->GetLines();
   cells.NumVertsLines = input->GetNumberOfVerts() + input->GetNumberOfLines();
   return InputProblem::None;
+}
+
+// The output of a failed execution: empty (the error has been reported).
+int EmptyOutput(vtkPolyData* output)
+{
+  output->Initialize();
+  return 1;
 }
 
 // Stage 5: the input's geometry and data, plus the point normals (and cell normals if any).
@@ -74,7 +87,13 @@ void AssembleOutput(
   vtkPolyData* input, vtkPolyData* output, vtkFloatArray* normals, vtkFloatArray* cellNormals)
 {
   output->CopyStructure(input);
+  // The input's active normals would be replaced at once: do not copy them in the first place.
+  output->GetPointData()->CopyNormalsOff();
   output->GetPointData()->PassData(input->GetPointData());
+  if (cellNormals)
+  {
+    output->GetCellData()->CopyNormalsOff();
+  }
   output->GetCellData()->PassData(input->GetCellData());
   output->GetPointData()->SetNormals(normals);
   if (cellNormals)
@@ -87,6 +106,7 @@ void AssembleOutput(
 struct vtkVertexNormals::Internals
 {
   vtkVertexNormalsPrivate::TopologyCache Topology;
+  vtkVertexNormalsPrivate::AccumulateScratch Scratch;
 };
 
 //------------------------------------------------------------------------------
@@ -155,7 +175,8 @@ int vtkVertexNormals::RequestData(
     vtkErrorMacro(<< "Missing input or output poly data.");
     return 0;
   }
-  output->Initialize();
+  // The pipeline has already emptied the output (PrepareForNewData); an error empties it again
+  // in case the caller reuses it.
 
   // Stage 1: input validation.
   InputCells cells;
@@ -163,10 +184,10 @@ int vtkVertexNormals::RequestData(
   {
     case InputProblem::NoPoints:
       vtkErrorMacro(<< "Input has no points: nothing to compute normals for.");
-      return 1;
+      return EmptyOutput(output);
     case InputProblem::NoFaces:
       vtkErrorMacro(<< "Input has no polygons or triangle strips: vertex normals need faces.");
-      return 1;
+      return EmptyOutput(output);
     default:
       break;
   }
@@ -183,18 +204,25 @@ int vtkVertexNormals::RequestData(
   if (scan.NonFinite > 0)
   {
     vtkErrorMacro(<< "Input has non-finite (NaN or Inf) point coordinates; no normals computed.");
-    return 1;
+    return EmptyOutput(output);
   }
   this->UpdateProgress(0.1);
 
-  // Stage 3: topology analysis (cached while the cells are unchanged).
+  // Stage 3: topology analysis and cell validation (cached while the cells are unchanged). The
+  // poly data's own MTime (vtkObject's, without its points') is part of the key.
   TopologyCache& topology = this->Internal->Topology;
-  switch (topology.Update(CellSource{ cells.Polys, cells.Strips, cells.NumPoints }))
+  const vtkMTimeType dataTime = input->vtkObject::GetMTime();
+  switch (topology.Update(
+    CellSource{ cells.Verts, cells.Lines, cells.Polys, cells.Strips, cells.NumPoints, dataTime }))
   {
     case TopologyCache::Status::BadIds:
       vtkErrorMacro(<< "Input cells reference point ids outside [0, " << cells.NumPoints
                     << "); no normals computed.");
-      return 1;
+      return EmptyOutput(output);
+    case TopologyCache::Status::BadOffsets:
+      vtkErrorMacro(<< "Input cell arrays are inconsistent (offsets that do not start at 0, "
+                       "decrease or do not end at the connectivity size); no normals computed.");
+      return EmptyOutput(output);
     case TopologyCache::Status::Built:
       ++this->NumberOfTopologyBuilds;
       break;
@@ -214,6 +242,7 @@ int vtkVertexNormals::RequestData(
   job.Scale = ContributionScale(scan.Bounds, this->Weighting);
   std::copy(fallback, fallback + 3, job.Fallback);
   job.Progress = this;
+  job.Scratch = &this->Internal->Scratch;
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normals");
   normals->SetNumberOfComponents(3);

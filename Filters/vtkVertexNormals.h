@@ -16,8 +16,10 @@
  * normals are added as active cell normals as well (vertex and line cells get (0,0,0)).
  *
  * Triangles, polygons (Newell's normal) and triangle strips contribute. Vertex and line cells are
- * passed through and ignored for normals, with one warning per filter. Points may be float or
- * double; differences are taken in the input's precision so huge offsets stay exact.
+ * passed through and ignored for normals, with one warning per filter; their ids are checked like
+ * those of the faces, so the output never carries an id outside [0, number of points). Points
+ * may be float or double; differences are taken in the input's precision so huge offsets stay
+ * exact.
  *
  * A point that has no usable normal (unreferenced, touched only by degenerate faces, or whose
  * contributions cancel) gets FallbackNormal, (0,0,1) by default, and is counted in
@@ -25,11 +27,17 @@
  *
  * The filter runs in parallel with vtkSMPTools and its output is bitwise identical for any number
  * of threads: each point owns its sum, which is accumulated in cell order whatever the
- * partitioning. Topology analysis is cached while the cells are unchanged, so animated points
- * re-run faster.
+ * partitioning. Small meshes (up to kSerialChunks chunks of 2048 cells) run on the calling thread.
+ * Topology analysis is cached while the cells are unchanged, so animated points re-run faster:
+ * the cache is keyed on the four cell arrays, their offsets and connectivity arrays (objects and
+ * MTimes: VTK 9.1 does not bump a vtkCellArray's MTime when those are edited in place), the poly
+ * data's own MTime and the number of points. Editing ids in place therefore needs Modified() on
+ * the edited array (or the cell array, or the poly data), as VTK requires anyway.
  *
- * Bad input (NaN or Inf points, out-of-range point ids, no points or no faces) reports a
- * vtkErrorMacro and produces an empty output.
+ * Bad input (NaN or Inf points, out-of-range or negative point ids in any cell array, including
+ * vertex and line cells, cell arrays whose offsets do not start at 0, decrease or do not end at
+ * the connectivity size, no points or no faces) reports a vtkErrorMacro and produces an empty
+ * output.
  *
  * The arithmetic lives in the VTK-free header vtkShadingNormalsCore.h.
  */

@@ -8,6 +8,7 @@
 #include "vtkShadingNormalsCore.h"
 #include "vtkVertexNormals.h"
 #include "vtkVertexNormalsPoints.h"
+#include "vtkVertexNormalsSMP.h"
 #include "vtkVertexNormalsTopology.h"
 
 #include <algorithm>
@@ -20,11 +21,6 @@ namespace
 using namespace vtkVertexNormalsPrivate;
 using vtkShadingCore::NormalWeighting;
 using vtkShadingCore::Vec3;
-
-struct alignas(16) Accumulator
-{
-  float X, Y, Z, L1;
-};
 
 inline bool InBlock(vtkIdType id, vtkIdType b0, vtkIdType bn)
 {
@@ -112,9 +108,9 @@ struct BlockWorker
   float Scale;
   float Fallback[3];
   float* Normals;
-  vtkSMPThreadLocal<std::vector<Accumulator>> Scratch;
-  vtkSMPThreadLocal<vtkIdType> Fallbacks;
-  vtkSMPThreadLocal<vtkIdType> Degenerate;
+  vtkSMPThreadLocal<std::vector<Accumulator>>* Scratch;
+  vtkIdType* Fallbacks;  // per block
+  vtkIdType* Degenerate; // per block
 
   Vec3<PT> P(vtkIdType i) const
   {
@@ -310,19 +306,15 @@ struct BlockWorker
     }
   }
 
-  void Initialize()
-  {
-    this->Fallbacks.Local() = 0;
-    this->Degenerate.Local() = 0;
-  }
+  void Initialize() {}
 
   void operator()(vtkIdType firstBlock, vtkIdType lastBlock)
   {
-    std::vector<Accumulator>& scratch = this->Scratch.Local();
-    vtkIdType& fallbacks = this->Fallbacks.Local();
-    vtkIdType& degenerate = this->Degenerate.Local();
+    std::vector<Accumulator>& scratch = this->Scratch->Local();
     for (vtkIdType b = firstBlock; b < lastBlock; ++b)
     {
+      vtkIdType& fallbacks = this->Fallbacks[b];
+      vtkIdType& degenerate = this->Degenerate[b];
       const vtkIdType b0 = (*this->BlockStart)[b];
       const vtkIdType bn = (*this->BlockStart)[b + 1] - b0;
       if (static_cast<vtkIdType>(scratch.size()) < bn + 1)
@@ -360,23 +352,26 @@ AccumulateCounts RunBlocks(const AccumulateInput& input, const PT* pts, float* n
   std::copy(input.Fallback, input.Fallback + 3, worker.Fallback);
   worker.Normals = normals;
   const vtkIdType nBlocks = static_cast<vtkIdType>(topo.BlockChunks.size());
-  // A few waves so progress can be reported from the calling thread.
-  const vtkIdType waves = nBlocks >= 8 ? 4 : 1;
+  std::vector<vtkIdType> perBlock(2 * nBlocks, 0);
+  worker.Scratch = &input.Scratch->Blocks;
+  worker.Fallbacks = perBlock.data();
+  worker.Degenerate = perBlock.data() + nBlocks;
+  // Small meshes: every block on the calling thread. Otherwise a few waves so progress can be
+  // reported from the calling thread.
+  const bool serial = static_cast<vtkIdType>(topo.Chunks.size()) <= kSerialChunks;
+  const vtkIdType waves = !serial && nBlocks >= 8 ? 4 : 1;
   for (vtkIdType w = 0; w < waves; ++w)
   {
     const vtkIdType b0 = nBlocks * w / waves, b1 = nBlocks * (w + 1) / waves;
-    vtkSMPTools::For(b0, b1, 1, worker);
+    ForRange(b0, b1, 1, serial ? nBlocks : 0, worker);
     input.Progress->UpdateProgress(
       0.3 + 0.6 * static_cast<double>(w + 1) / static_cast<double>(waves));
   }
   AccumulateCounts counts;
-  for (vtkIdType v : worker.Fallbacks)
+  for (vtkIdType b = 0; b < nBlocks; ++b)
   {
-    counts.Fallbacks += v;
-  }
-  for (vtkIdType v : worker.Degenerate)
-  {
-    counts.Degenerate += v;
+    counts.Fallbacks += worker.Fallbacks[b];
+    counts.Degenerate += worker.Degenerate[b];
   }
   return counts;
 }

@@ -8,7 +8,10 @@
 #ifndef vtkVertexNormalsAccumulate_h
 #define vtkVertexNormalsAccumulate_h
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkType.h"
+
+#include <vector>
 
 class vtkAlgorithm;
 class vtkCellArray;
@@ -17,6 +20,20 @@ namespace vtkVertexNormalsPrivate
 {
 struct PointsView;
 class TopologyCache;
+
+// One point's running sum: the contribution vector and the sum of the contributions' L1 norms.
+struct alignas(16) Accumulator
+{
+  float X, Y, Z, L1;
+};
+
+// Per-thread accumulator blocks, kept by the filter between executions: a vtkSMPThreadLocal is
+// costly to construct (VTK 9.1 asks the OS for the CPU count in each constructor) and fresh
+// blocks would be page-faulted in again on every execution.
+struct AccumulateScratch
+{
+  vtkSMPThreadLocal<std::vector<Accumulator>> Blocks;
+};
 
 // What the main pass reads.
 struct AccumulateInput
@@ -28,6 +45,7 @@ struct AccumulateInput
   float Scale = 1.0f;                      // from ContributionScale
   float Fallback[3] = { 0.0f, 0.0f, 1.0f };
   vtkAlgorithm* Progress = nullptr; // told 0.3 .. 0.9 as the blocks complete
+  AccumulateScratch* Scratch = nullptr;
 };
 
 // Statistics of the main pass.

@@ -3,11 +3,13 @@
 
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkShadingNormalsCore.h"
 #include "vtkVertexNormalsPoints.h"
+#include "vtkVertexNormalsSMP.h"
+#include "vtkVertexNormalsTopology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +29,6 @@ struct CellNormalsWorker
   vtkIdType NumPolys;
   const float* Fallback;
   float* Out;
-  vtkSMPThreadLocal<vtkSmartPointer<vtkIdList>> Ids;
 
   Vec3<double> Rel(vtkIdType i, vtkIdType o) const
   {
@@ -37,11 +38,12 @@ struct CellNormalsWorker
       static_cast<double>(p[2] - q[2]) };
   }
 
-  void Initialize() { this->Ids.Local() = vtkSmartPointer<vtkIdList>::New(); }
+  void Initialize() {}
 
   void operator()(vtkIdType first, vtkIdType last)
   {
-    vtkIdList* ids = this->Ids.Local();
+    // One list per call (a call covers thousands of cells): no vtkSMPThreadLocal to construct.
+    vtkNew<vtkIdList> ids;
     vtkCellArray* polys = this->Mesh->GetPolys();
     vtkCellArray* strips = this->Mesh->GetStrips();
     for (vtkIdType c = first; c < last; ++c)
@@ -129,7 +131,7 @@ vtkSmartPointer<vtkFloatArray> ComputeCellNormals(
       w.NumPolys = numPolys;
       w.Fallback = fallback;
       w.Out = cptr;
-      vtkSMPTools::For(0, numPolys + numStrips, 4096, w);
+      ForRange(0, numPolys + numStrips, 4096, kSerialChunks * kChunkCells, w);
     });
   return cellNormals;
 }

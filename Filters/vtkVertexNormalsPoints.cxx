@@ -5,42 +5,61 @@
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkShadingNormalsCore.h"
+#include "vtkVertexNormalsSMP.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <vector>
 
 namespace
 {
-// Finite check and bounds of the points in one parallel pass.
+// Points per piece of the scan; each piece has its own bounds and count (no thread locals: a
+// vtkSMPThreadLocal costs system calls to construct in VTK 9.1).
+constexpr vtkIdType kScanPiece = 65536;
+
+struct PieceScan
+{
+  std::array<double, 6> Bounds;
+  vtkIdType NonFinite;
+};
+
+// Finite check and bounds of the points, one piece of kScanPiece points per index.
 template <typename PT>
 struct PointScan
 {
   const PT* Pts;
-  vtkSMPThreadLocal<std::array<double, 6>> Bounds;
-  vtkSMPThreadLocal<vtkIdType> NonFinite;
+  vtkIdType Count;
+  PieceScan* Pieces;
 
-  void Initialize()
+  void Initialize() {}
+  void operator()(vtkIdType firstPiece, vtkIdType lastPiece)
   {
-    const double inf = std::numeric_limits<double>::infinity();
-    this->Bounds.Local() = { inf, -inf, inf, -inf, inf, -inf };
-    this->NonFinite.Local() = 0;
+    for (vtkIdType k = firstPiece; k < lastPiece; ++k)
+    {
+      PieceScan& piece = this->Pieces[k];
+      const double inf = std::numeric_limits<double>::infinity();
+      piece.Bounds = { inf, -inf, inf, -inf, inf, -inf };
+      piece.NonFinite = 0;
+      this->Scan(k * kScanPiece, std::min(this->Count, (k + 1) * kScanPiece), piece);
+    }
   }
-  void operator()(vtkIdType first, vtkIdType last)
+  void Reduce() {}
+
+  void Scan(vtkIdType first, vtkIdType last, PieceScan& piece)
   {
 #if VTKSHADING_CORE_SSE2
     if (std::is_same<PT, float>::value)
     {
-      this->ScanSSE(reinterpret_cast<const float*>(this->Pts), first, last);
+      this->ScanSSE(reinterpret_cast<const float*>(this->Pts), first, last, piece);
       return;
     }
 #endif
-    std::array<double, 6>& b = this->Bounds.Local();
+    std::array<double, 6>& b = piece.Bounds;
     PT lo[3] = { static_cast<PT>(b[0]), static_cast<PT>(b[2]), static_cast<PT>(b[4]) };
     PT hi[3] = { static_cast<PT>(b[1]), static_cast<PT>(b[3]), static_cast<PT>(b[5]) };
     vtkIdType bad = 0;
@@ -59,13 +78,13 @@ struct PointScan
       b[2 * k] = lo[k];
       b[2 * k + 1] = hi[k];
     }
-    this->NonFinite.Local() += bad;
+    piece.NonFinite += bad;
   }
 #if VTKSHADING_CORE_SSE2
   // Four points (12 floats) at a time: lanes hold (x y z x)(y z x y)(z x y z).
-  void ScanSSE(const float* pts, vtkIdType first, vtkIdType last)
+  void ScanSSE(const float* pts, vtkIdType first, vtkIdType last, PieceScan& piece)
   {
-    std::array<double, 6>& b = this->Bounds.Local();
+    std::array<double, 6>& b = piece.Bounds;
     const float inf = std::numeric_limits<float>::infinity();
     __m128 lo[3], hi[3], bad = _mm_setzero_ps();
     for (int k = 0; k < 3; ++k)
@@ -108,10 +127,9 @@ struct PointScan
         b[2 * k + 1] = std::max(b[2 * k + 1], static_cast<double>(v));
       }
     }
-    this->NonFinite.Local() += nonFinite;
+    piece.NonFinite += nonFinite;
   }
 #endif
-  void Reduce() {}
 };
 } // namespace
 
@@ -142,28 +160,26 @@ PointsScan ScanPoints(const PointsView& points)
 {
   PointsScan result;
   double* bounds = result.Bounds;
+  bounds[0] = bounds[2] = bounds[4] = std::numeric_limits<double>::infinity();
+  bounds[1] = bounds[3] = bounds[5] = -std::numeric_limits<double>::infinity();
+  const vtkIdType numPieces = (points.Count + kScanPiece - 1) / kScanPiece;
+  std::vector<PieceScan> pieces(numPieces);
   points.Visit(
     [&](auto* pts)
     {
       using PT = std::remove_const_t<std::remove_pointer_t<decltype(pts)>>;
-      PointScan<PT> scan;
-      scan.Pts = pts;
-      vtkSMPTools::For(0, points.Count, 65536, scan);
-      bounds[0] = bounds[2] = bounds[4] = std::numeric_limits<double>::infinity();
-      bounds[1] = bounds[3] = bounds[5] = -std::numeric_limits<double>::infinity();
-      for (const auto& b : scan.Bounds)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-          bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
-        }
-      }
-      for (vtkIdType v : scan.NonFinite)
-      {
-        result.NonFinite += v;
-      }
+      PointScan<PT> scan{ pts, points.Count, pieces.data() };
+      ForRange(0, numPieces, 1, 1, scan);
     });
+  for (const PieceScan& piece : pieces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], piece.Bounds[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], piece.Bounds[2 * k + 1]);
+    }
+    result.NonFinite += piece.NonFinite;
+  }
   return result;
 }
 } // namespace vtkVertexNormalsPrivate

@@ -7,7 +7,14 @@
  * a chunk is the unit of work of the accumulation. The points are cut into at most 64 blocks,
  * each owning the sums of its points; a chunk's mask says which blocks its cells touch, and each
  * block scans only the chunks that touch it, in cell order. TopologyCache keeps that analysis
- * while the cell arrays and the number of points are unchanged.
+ * while everything it was computed from is unchanged: the poly data's own MTime, the number of
+ * points, and for each of the four cell arrays the array, its offsets array and its connectivity
+ * array (object and MTime each). VTK 9.1 does not bump a vtkCellArray's MTime when its offsets or
+ * connectivity are edited in place and Modified() is called on them, so the arrays are keyed too.
+ *
+ * The analysis also validates every cell array the output passes on (verts, lines, polys,
+ * strips): offsets start at 0, never decrease and end at the connectivity size, and every id is
+ * in [0, NumPoints). Nothing that fails reaches the kernels or the output.
  */
 #ifndef vtkVertexNormalsTopology_h
 #define vtkVertexNormalsTopology_h
@@ -22,6 +29,9 @@ namespace vtkVertexNormalsPrivate
 {
 // Cells per chunk of the topology analysis; a chunk is the unit of work of the main pass.
 constexpr vtkIdType kChunkCells = 2048;
+// Up to this many chunks, the analysis and the main pass run on the calling thread: for small
+// meshes the cost of starting parallel work exceeds the work (see vtkshading-bench-normals' sweep).
+constexpr vtkIdType kSerialChunks = 4;
 
 enum ChunkKind : uint8_t
 {
@@ -37,7 +47,8 @@ struct Chunk
   vtkIdType End = 0;
   uint8_t Kind = PolyTriangles;
   bool BadIds = false;
-  bool SafeLoads = false; // no cell uses the last point: 4-float loads stay inside the array
+  bool BadOffsets = false; // some offset of the chunk decreases or leaves [0, connectivity size]
+  bool SafeLoads = false;  // no cell uses the last point: 4-float loads stay inside the array
 };
 
 // Read-only view of one vtkCellArray's raw storage.
@@ -82,9 +93,35 @@ inline void DispatchIdType(bool ids64, Functor&& f)
 // The cells whose topology is analysed, and the number of points they may reference.
 struct CellSource
 {
+  vtkCellArray* Verts = nullptr; // validated only
+  vtkCellArray* Lines = nullptr; // validated only
   vtkCellArray* Polys = nullptr;
   vtkCellArray* Strips = nullptr;
   vtkIdType NumPoints = 0;
+  vtkMTimeType DataTime = 0; // the poly data's own MTime (vtkObject::GetMTime, not its points')
+};
+
+// What a cache entry was computed from, for one cell array: the objects and their MTimes.
+struct CellArrayStamp
+{
+  const void* Cells = nullptr;
+  const void* Offsets = nullptr;
+  const void* Conn = nullptr;
+  vtkMTimeType CellsTime = 0, OffsetsTime = 0, ConnTime = 0;
+
+  static CellArrayStamp Of(vtkCellArray* ca);
+  bool operator==(const CellArrayStamp& o) const;
+};
+
+// The whole cache key of a topology analysis.
+struct TopologyKey
+{
+  CellArrayStamp Verts, Lines, Polys, Strips;
+  vtkIdType NumPoints = -1;
+  vtkMTimeType DataTime = 0;
+
+  static TopologyKey Of(const CellSource& cells);
+  bool operator==(const TopologyKey& o) const;
 };
 
 // Chunks and blocks of one mesh, kept while its cells are unchanged.
@@ -93,9 +130,10 @@ class TopologyCache
 public:
   enum class Status
   {
-    Reused, // the cells are unchanged: the previous analysis holds
-    Built,  // the analysis ran
-    BadIds  // some cell references a point id outside [0, NumPoints): nothing is kept
+    Reused,    // the cells are unchanged: the previous analysis holds
+    Built,     // the analysis ran
+    BadIds,    // some cell references a point id outside [0, NumPoints): nothing is kept
+    BadOffsets // some cell array's offsets are inconsistent: nothing is kept
   };
 
   Status Update(const CellSource& cells);
@@ -107,22 +145,19 @@ public:
   bool GoodLocality = true;
 
 private:
-  bool Matches(const CellSource& cells) const;
-  bool Analyze(const CellSource& cells);
-  bool AnalyzePolys(const CellSource& cells, int shift);
-  bool DecomposeStrips(const CellSource& cells, int shift);
+  Status Analyze(const CellSource& cells);
+  Status AnalyzePolys(const CellSource& cells, int shift);
+  void DecomposeStrips(const CellSource& cells, int shift);
   void AssignBlocks(vtkIdType numPts, int shift);
   void SplitPerThread(std::vector<int> chunks, vtkIdType numPts);
-  void Remember(const CellSource& cells);
 
-  // Cache key: valid while these cell arrays and the number of points are unchanged.
-  vtkCellArray* Polys = nullptr;
-  vtkMTimeType PolysTime = 0;
-  vtkCellArray* Strips = nullptr;
-  vtkMTimeType StripsTime = 0;
-  vtkIdType NumPoints = -1;
+  TopologyKey Key; // what the analysis was computed from
   bool Valid = false;
 };
+
+// Checks a cell array's storage: offsets start at 0, never decrease and end at the connectivity
+// size (badOffsets), and every id is in [0, numPts) (badIds). An empty or null array passes.
+void CheckCellArray(vtkCellArray* ca, vtkIdType numPts, bool& badOffsets, bool& badIds);
 } // namespace vtkVertexNormalsPrivate
 
 #endif

@@ -12,7 +12,15 @@
  *   warm* = vtkVertexNormals only: warm with the topology cache invalidated each time.
  * Ratios are against vtkTriangleMeshPointNormals measured in the same run.
  *
- * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N]
+ * Interleaved ratios (the numbers issue 14 asks for): TMPN, a second TMPN (the A/A control) and
+ * vtkVertexNormals in each weighting, all warm (Modified() + Update() on the same input), timed
+ * round by round in a rotating order; each sample is the mean of a batch of Updates long enough
+ * for the clock; a round's ratio is TMPN's sample over the filter's. Printed: the median ratio
+ * over the rounds and its min..max. Once for the 4.49 M-triangle sphere and as a size sweep over
+ * vtkSphereSource resolutions 6, 12, 24, ..., 768 and 1500 (48 to 4.49 M triangles).
+ *
+ * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N] [--rounds N]
+ *                                 [--sweep-only] [--no-sweep]
  */
 #include "vtkShadingAnalyticMeshes.h"
 #include "vtkShadingTiming.h"
@@ -94,6 +102,138 @@ Row Measure(const std::string& name, vtkPolyData* mesh, int reps,
   return row;
 }
 
+// The filters of the interleaved comparison: TMPN twice (A/A), then the four weightings.
+struct Contender
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyDataAlgorithm> Filter;
+};
+
+std::vector<Contender> MakeContenders(vtkPolyData* mesh)
+{
+  std::vector<Contender> c;
+  c.push_back({ "TMPN", vtkSmartPointer<vtkTriangleMeshPointNormals>::New() });
+  c.push_back({ "TMPN (A/A)", vtkSmartPointer<vtkTriangleMeshPointNormals>::New() });
+  for (int w : { vtkVertexNormals::UNIFORM, vtkVertexNormals::AREA, vtkVertexNormals::ANGLE,
+         vtkVertexNormals::MAX })
+  {
+    auto f = vtkSmartPointer<vtkVertexNormals>::New();
+    f->SetWeighting(w);
+    c.push_back({ vtkVertexNormals::GetWeightingAsString(w), f });
+  }
+  for (Contender& k : c)
+  {
+    k.Filter->SetInputData(mesh);
+    k.Filter->Update();
+  }
+  return c;
+}
+
+// Mean ms of one warm Update, over a batch of `batch` Updates.
+double BatchMs(vtkPolyDataAlgorithm* f, int batch)
+{
+  const double t = TimeMs(
+    [&]
+    {
+      for (int i = 0; i < batch; ++i)
+      {
+        f->Modified();
+        f->Update();
+      }
+    });
+  return t / batch;
+}
+
+// Ratios TMPN / filter per round: median and min..max over `rounds` rounds (index 0 unused).
+struct RatioStats
+{
+  std::vector<double> Median, Lo, Hi;
+  double BaseUs = 0; // TMPN's median time per Update (us)
+};
+
+RatioStats InterleavedRatios(vtkPolyData* mesh, int rounds)
+{
+  std::vector<Contender> c = MakeContenders(mesh);
+  const size_t n = c.size();
+  // A batch long enough (about 2 ms of TMPN) for the clock and the scheduler's noise.
+  const double once = BatchMs(c[0].Filter, 1);
+  const int batch = std::max(1, std::min(2000, static_cast<int>(2.0 / std::max(once, 1e-4))));
+  std::vector<std::vector<double>> ratios(n), base;
+  std::vector<double> baseMs;
+  for (int r = 0; r < rounds; ++r)
+  {
+    std::vector<double> t(n);
+    for (size_t k = 0; k < n; ++k)
+    {
+      const size_t i = (k + static_cast<size_t>(r)) % n; // rotate who goes first
+      t[i] = BatchMs(c[i].Filter, batch);
+    }
+    baseMs.push_back(t[0]);
+    for (size_t i = 1; i < n; ++i)
+    {
+      ratios[i].push_back(t[0] / t[i]);
+    }
+  }
+  RatioStats s;
+  s.Median.assign(n, 0);
+  s.Lo.assign(n, 0);
+  s.Hi.assign(n, 0);
+  for (size_t i = 1; i < n; ++i)
+  {
+    s.Median[i] = Median(ratios[i]);
+    s.Lo[i] = *std::min_element(ratios[i].begin(), ratios[i].end());
+    s.Hi[i] = *std::max_element(ratios[i].begin(), ratios[i].end());
+  }
+  s.BaseUs = 1e3 * Median(baseMs);
+  return s;
+}
+
+void PrintRatioHeader(const char* first)
+{
+  std::printf("| %-8s | %9s | %10s | %-17s | %-17s | %-17s | %-17s | %-17s |\n", first, "triangles",
+    "TMPN us", "A/A", "Uniform", "Area", "Angle", "Max");
+  std::printf("|----------|-----------|------------|-------------------|-------------------|"
+              "-------------------|-------------------|-------------------|\n");
+}
+
+void PrintRatioRow(const std::string& label, vtkPolyData* mesh, const RatioStats& s)
+{
+  std::printf("| %-8s | %9lld | %10.1f |", label.c_str(),
+    static_cast<long long>(mesh->GetNumberOfPolys()), s.BaseUs);
+  for (size_t i = 1; i < s.Median.size(); ++i)
+  {
+    std::printf(" %5.2f (%5.2f-%5.2f) |", s.Median[i], s.Lo[i], s.Hi[i]);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+vtkSmartPointer<vtkPolyData> SphereMesh(int res)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(res);
+  sphere->SetPhiResolution(res);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+// The size sweep: x TMPN per weighting from 48 triangles to 4.49 M.
+void Sweep(int rounds, bool quick)
+{
+  std::printf("\nSize sweep, vtkSphereSource resolution r (2 r (r - 2) triangles), warm Updates, "
+              "%d interleaved rounds, %d threads: x TMPN, median (min-max)\n",
+    rounds, vtkSMPTools::GetEstimatedNumberOfThreads());
+  PrintRatioHeader("r");
+  const std::vector<int> res = quick ? std::vector<int>{ 6, 12, 24, 48 }
+                                     : std::vector<int>{ 6, 12, 24, 48, 96, 192, 384, 768, 1500 };
+  for (int r : res)
+  {
+    auto mesh = SphereMesh(r);
+    PrintRatioRow(std::to_string(r), mesh,
+      InterleavedRatios(mesh, r >= 768 ? std::max(3, rounds / 3) : rounds));
+  }
+}
+
 void Bench(const std::string& meshName, vtkPolyData* mesh, int reps, bool withPolyDataNormals)
 {
   const double mtri = mesh->GetNumberOfPolys() / 1e6;
@@ -145,8 +285,8 @@ void Bench(const std::string& meshName, vtkPolyData* mesh, int reps, bool withPo
 
 int main(int argc, char* argv[])
 {
-  bool quick = false;
-  int reps = 9;
+  bool quick = false, sweepOnly = false, sweep = true;
+  int reps = 9, rounds = 9;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--quick"))
@@ -158,26 +298,53 @@ int main(int argc, char* argv[])
     {
       reps = std::max(1, std::atoi(argv[++i]));
     }
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+    {
+      rounds = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--sweep-only"))
+    {
+      sweepOnly = true;
+    }
+    else if (!std::strcmp(argv[i], "--no-sweep"))
+    {
+      sweep = false;
+    }
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
     {
       vtkSMPTools::Initialize(std::atoi(argv[++i]));
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--quick] [--reps N] [--threads N]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--quick] [--reps N] [--threads N] [--rounds N] [--sweep-only] [--no-sweep]\n",
+        argv[0]);
       return 2;
     }
   }
-  std::printf("vtkshading-bench-normals (SMP backend %s)\n", vtkSMPTools::GetBackend());
+  std::printf("vtkshading-bench-normals (SMP backend %s, %s)\n", vtkSMPTools::GetBackend(),
+    vtkShadingExamples::CPUModel().c_str());
+  if (quick)
+  {
+    rounds = std::min(rounds, 3);
+  }
+  if (sweep)
+  {
+    Sweep(rounds, quick);
+  }
+  if (sweepOnly)
+  {
+    return 0;
+  }
   const int res = quick ? 300 : 1500;
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(res);
-  sphere->SetPhiResolution(res);
-  sphere->Update();
-  Bench("vtkSphereSource " + std::to_string(res) + "x" + std::to_string(res), sphere->GetOutput(),
-    reps, true);
-  Bench("same sphere, points randomly renumbered",
-    vtkShadingExamples::PermutePoints(sphere->GetOutput()), reps, false);
+  vtkSmartPointer<vtkPolyData> sphere = SphereMesh(res);
+  std::printf("\nInterleaved, vtkSphereSource %dx%d, %d rounds: x TMPN, median (min-max)\n", res,
+    res, rounds);
+  PrintRatioHeader("mesh");
+  PrintRatioRow("sphere", sphere, InterleavedRatios(sphere, rounds));
+  Bench("vtkSphereSource " + std::to_string(res) + "x" + std::to_string(res), sphere, reps, true);
+  Bench("same sphere, points randomly renumbered", vtkShadingExamples::PermutePoints(sphere), reps,
+    false);
 
   vtkNew<vtkPLYReader> reader;
   reader->SetFileName(VTKSHADING_DATA_DIR "/bunny.ply");
