@@ -35,6 +35,8 @@ endforeach ()
 set(_vtkshading_unit_tests
   TestVertexNormals
   TestVertexNormalsHardCases
+  TestVertexNormalsReliability
+  TestVertexNormalsThreads
   TestShadingReferenceRenderer
   TestLightVisibility
   TestLightVisibilityHardCases)
@@ -48,6 +50,8 @@ foreach (_test IN LISTS _vtkshading_unit_tests)
   add_test(NAME ${_test} COMMAND ${_test})
   set_tests_properties(${_test} PROPERTIES LABELS "unit")
 endforeach ()
+# Concurrent filters and 1..N SMP threads: also run under ThreadSanitizer (label threads).
+set_tests_properties(TestVertexNormalsThreads PROPERTIES LABELS "unit;threads")
 
 if (VTKSHADING_WRAP_PYTHON)
   # Plain /usr/bin/python3 with the build tree's package on PYTHONPATH (see the README).

@@ -7,6 +7,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -14,6 +15,7 @@
 #include "vtkSmartPointer.h"
 
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -90,6 +92,15 @@ inline bool AllFinite(vtkDataArray* a)
     }
   }
   return true;
+}
+
+/// True when a and b are float arrays with the same values, bit for bit.
+inline bool BitwiseEqual(vtkDataArray* a, vtkDataArray* b)
+{
+  auto* fa = vtkFloatArray::SafeDownCast(a);
+  auto* fb = vtkFloatArray::SafeDownCast(b);
+  return fa && fb && fa->GetNumberOfValues() == fb->GetNumberOfValues() &&
+    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) == 0;
 }
 
 /// Angle in radians between two 3-vectors (accurate at small angles).

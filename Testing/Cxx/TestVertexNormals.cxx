@@ -42,14 +42,6 @@ vtkSmartPointer<vtkPolyData> RunFilter(vtkPolyData* in, int weighting, bool cell
   out->ShallowCopy(f->GetOutput());
   return out;
 }
-
-bool BitwiseEqual(vtkDataArray* a, vtkDataArray* b)
-{
-  auto* fa = vtkFloatArray::SafeDownCast(a);
-  auto* fb = vtkFloatArray::SafeDownCast(b);
-  return fa && fb && fa->GetNumberOfValues() == fb->GetNumberOfValues() &&
-    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) == 0;
-}
 }
 
 TEST(VertexNormals, DefaultsAndPrintSelf)

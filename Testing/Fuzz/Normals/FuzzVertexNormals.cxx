@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzz harness 1 (issue 16): bytes -> a vtkPolyData -> vtkVertexNormals with every weighting,
-// then up to two in-place edits of the connectivity or the points, each followed by a
-// re-execution of one weighting's filter (chosen by the bytes) and a fresh filter.
+// Fuzz harness 1 (issue 16): bytes -> a vtkPolyData -> vtkVertexNormals in the weighting the
+// bytes choose (every weighting is reached across inputs), with or without cell normals, then up
+// to two in-place edits of the connectivity or the points, each followed by a re-execution of the
+// kept filter and a fresh one. The filters are kept across inputs (one per weighting).
 //
 // The bytes choose: float or double points (hard values: NaN, +-Inf, 1e30, 1e18, denormals, 0,
 // -0, raw bits, small grid values), 32- or 64-bit cell storage, the four cell arrays (verts,
@@ -370,27 +371,31 @@ void EditInPlace(Bytes& in, vtkPolyData* mesh)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
+  // One filter per weighting, kept across inputs: each input also tests that a cache computed
+  // for another mesh (maybe at the same address) is never taken for this one.
+  static vtkSmartPointer<vtkVertexNormals> filters[4];
   Bytes in(data, size);
   vtkSmartPointer<vtkPolyData> mesh = MakeMesh(in);
   const uint8_t options = in.Byte();
-  vtkNew<vtkVertexNormals> filters[4];
-  for (int w = 0; w < 4; ++w)
+  const int w = options % 4;
+  if (!filters[w])
   {
+    filters[w] = vtkSmartPointer<vtkVertexNormals>::New();
     filters[w]->SetWeighting(w);
-    filters[w]->SetComputeCellNormals((options >> w) & 1);
-    filters[w]->SetInputData(mesh);
-    RunAndCheck(filters[w], mesh);
   }
-  // Edits in place; the cached filter of the weighting the bytes choose must agree bit for bit
-  // with a fresh one.
-  for (int round = 0; round < 2 && !in.Done(); ++round)
+  vtkVertexNormals* f = filters[w];
+  f->SetComputeCellNormals((options >> 2) & 1);
+  f->SetInputData(mesh);
+  RunAndCheck(f, mesh);
+  // One or two edits in place; the kept filter must agree bit for bit with a fresh one.
+  const int rounds = (options & 8) ? 2 : 1;
+  for (int round = 0; round < rounds && !in.Done(); ++round)
   {
     EditInPlace(in, mesh);
-    const int w = in.Byte() % 4;
-    vtkSmartPointer<vtkDataArray> cached = RunAndCheck(filters[w], mesh);
+    vtkSmartPointer<vtkDataArray> cached = RunAndCheck(f, mesh);
     vtkNew<vtkVertexNormals> fresh;
     fresh->SetWeighting(w);
-    fresh->SetComputeCellNormals(filters[w]->GetComputeCellNormals());
+    fresh->SetComputeCellNormals(f->GetComputeCellNormals());
     fresh->SetInputData(mesh);
     vtkSmartPointer<vtkDataArray> expected = RunAndCheck(fresh, mesh);
     NORMALS_FUZZ_CHECK(SameBits(cached, expected), "re-execution after an edit == fresh filter");
