@@ -27,7 +27,7 @@
  *
  * The filter runs in parallel with vtkSMPTools and its output is bitwise identical for any number
  * of threads: each point owns its sum, which is accumulated in cell order whatever the
- * partitioning. Small meshes (up to kSerialChunks chunks of 2048 cells) run on the calling thread.
+ * partitioning. Small meshes (up to 8192 faces) run on the calling thread.
  * Topology analysis is cached while the cells are unchanged, so animated points re-run faster:
  * the cache is keyed on the four cell arrays, their offsets and connectivity arrays (objects and
  * MTimes: VTK 9.1 does not bump a vtkCellArray's MTime when those are edited in place), the poly
