@@ -17,6 +17,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+
+# The ParaView 5.11 plugin (the `paraview` preset, after bash .ci/setup-paraview) builds the same
+# modules against ParaView's VTK 9.2 in ParaView/, instead of the VTK 9.1 build below.
+option(VTKSHADING_PARAVIEW_PLUGIN "Build the ParaView 5.11 plugin (ParaView/)" OFF)
+if (VTKSHADING_PARAVIEW_PLUGIN)
+  add_subdirectory(ParaView)
+  return ()
+endif ()
 option(VTKSHADING_BUILD_TESTING "Build the tests" ON)
 option(VTKSHADING_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VTKSHADING_BUILD_EXAMPLES "Build the examples and the study" ON)

@@ -45,8 +45,11 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingReferenceRenderer
   NOWRAP_HEADERS
     vtkShadingEnums.h
+    vtkShadingSurfaces.h
   SOURCES
+    vtkShadingSurfaces.cxx
     vtkShadingSceneReader.cxx
+    vtkShadingSceneExtras.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
     vtkBlinnPhongShaderBuilder.cxx
@@ -54,6 +57,7 @@ vtk_module_add_module(vtkShading::Rendering
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
+    vtkShadingSceneExtras.h
     vtkShadingSettingChecks.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h

@@ -74,6 +74,7 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfBVHBuilds: " << this->NumberOfBVHBuilds << "\n";
   os << indent << "NumberOfRaysLastFrame: " << this->NumberOfRaysLastFrame << "\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
+  os << indent << "Occluders: " << this->GetOccluders() << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }
 
@@ -184,6 +185,21 @@ void vtkBlinnPhongPass::RemoveActorSpecularPower(vtkActor* actor)
     actor->GetPropertyKeys()->Remove(vtkShadingActorKeys::SPECULAR_POWER());
     actor->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetOccluders(vtkPolyData* occluders)
+{
+  if (this->Internal->Visibility.GetOccluders() != occluders)
+  {
+    this->Internal->Visibility.SetOccluders(occluders);
+    this->Modified();
+  }
+}
+
+vtkPolyData* vtkBlinnPhongPass::GetOccluders()
+{
+  return this->Internal->Visibility.GetOccluders();
 }
 
 //------------------------------------------------------------------------------

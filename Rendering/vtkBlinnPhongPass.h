@@ -54,7 +54,10 @@
  * - the Embree scene holds every visible lit surface actor whose input is a vtkPolyData (its
  *   actor matrix applied, re-centred in double before the float BVH) and is rebuilt only when an
  *   actor, its data (MTime), its matrix or its visibility changes; a moving camera only re-casts.
- *   Composite data sets neither cast nor receive shadows (a warning says so).
+ *   The poly-data blocks of a composite data set (vtkCompositePolyDataMapper2) are traced like
+ *   separate actors: they cast and receive shadows and AO at every frequency, except that a
+ *   composite of several blocks receives none at Face and Vertex frequency (a warning says so;
+ *   its blocks still cast them). SetOccluders() adds surfaces that only occlude.
  * - ray origins are offset by a floating-point error bound (pbrt-style), not an epsilon; a point
  *   whose ray would not be finite is unshadowed and counted (GetNumberOfSkippedRaysLastFrame).
  *
@@ -93,6 +96,7 @@
 
 class vtkActor;
 class vtkInformationDoubleKey;
+class vtkPolyData;
 class vtkRenderer;
 
 class VTKSHADINGRENDERING_EXPORT vtkBlinnPhongPass : public vtkOpenGLRenderPass
@@ -186,6 +190,17 @@ public:
   vtkGetMacro(NumberOfSkippedRaysLastFrame, vtkIdType);
   vtkGetMacro(LastBVHBuildTime, double);
   vtkGetMacro(LastRayTime, double);
+  ///@}
+
+  ///@{
+  /**
+   * Occluders: surfaces in world coordinates (points, polygons and strips) that cast shadows and
+   * occlude ambient-occlusion rays but are not drawn by this renderer, e.g. the surfaces the other
+   * ranks of a distributed render draw (vtkShadingSurfaces::Collect gives a renderer's). Their
+   * MTime is part of the scene's: a new or modified set rebuilds the BVH. Default none.
+   */
+  void SetOccluders(vtkPolyData* occluders);
+  vtkPolyData* GetOccluders();
   ///@}
 
   /**

@@ -121,12 +121,14 @@ std::string vtkBlinnPhongShaderBuilder::Config::Key() const
 bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* mapper, vtkProp* prop,
   vtkRenderer* renderer, Config& cfg) const
 {
-  // Only the stock polygonal mappers, whose templates and variables are known.
+  // Only the stock polygonal mappers (and the composite mapper's per-block helper), whose
+  // templates and variables are known.
   vtkOpenGLPolyDataMapper* pdm = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   if (!pdm || !actor ||
     (strcmp(pdm->GetClassName(), "vtkOpenGLPolyDataMapper") != 0 &&
-      strcmp(pdm->GetClassName(), "vtkCompositePolyDataMapper2") != 0))
+      strcmp(pdm->GetClassName(), "vtkCompositePolyDataMapper2") != 0 &&
+      strcmp(pdm->GetClassName(), "vtkCompositeMapperHelper2") != 0))
   {
     return false;
   }

@@ -2,9 +2,11 @@
 #include "vtkBlinnPhongVisibilityStage.h"
 
 #include "vtkBlinnPhongMapperAccess.h"
+#include "vtkShadingSceneExtras.h"
 
 #include "vtkCamera.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkInformation.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLBufferObject.h"
@@ -96,6 +98,19 @@ RayCounts TraceInBlocks(
   return total.Get();
 }
 
+// Where a prop's layout is found: its property keys (created when `create`), shared with the
+// device actor some actors draw through, else the prop itself.
+const void* PropKey(vtkProp* prop, bool create)
+{
+  if (!prop->GetPropertyKeys() && create)
+  {
+    vtkNew<vtkInformation> keys;
+    prop->SetPropertyKeys(keys);
+  }
+  return prop->GetPropertyKeys() ? static_cast<const void*>(prop->GetPropertyKeys())
+                                 : static_cast<const void*>(prop);
+}
+
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -105,6 +120,17 @@ double Seconds(Clock::time_point since)
 //------------------------------------------------------------------------------
 vtkBlinnPhongVisibilityStage::vtkBlinnPhongVisibilityStage() = default;
 vtkBlinnPhongVisibilityStage::~vtkBlinnPhongVisibilityStage() = default;
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongVisibilityStage::SetOccluders(vtkPolyData* occluders)
+{
+  this->Occluders = occluders;
+}
+
+vtkPolyData* vtkBlinnPhongVisibilityStage::GetOccluders() const
+{
+  return this->Occluders;
+}
 
 //------------------------------------------------------------------------------
 vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
@@ -157,7 +183,12 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(
   {
     for (size_t k = 0; k < this->Traced.size(); ++k)
     {
-      this->ByProp[this->Traced[k].Actor] = this->Layouts[k];
+      // A composite prop of several blocks is drawn in one program whose primitive and vertex
+      // ids restart per block: only the Pixel layout (Fragment) can address its blocks.
+      const void* key = PropKey(this->Traced[k].Actor, true);
+      const bool several = this->ByProp.count(key) != 0;
+      PropLayout& l = this->ByProp[key];
+      l = several && this->Layouts[k].Kind != Layout::Pixel ? PropLayout() : this->Layouts[k];
     }
   }
   return counters;
@@ -173,7 +204,8 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   const bool sameGeometry = this->Rays && sources.size() == this->Traced.size() &&
     std::equal(sources.begin(), sources.end(), this->Traced.begin(),
       [](const vtkShadingScene::SceneMesh& a, const vtkShadingScene::SceneMesh& b)
-      { return a.SameGeometry(b); });
+      { return a.SameGeometry(b); }) &&
+    this->TracedOccluders == (this->Occluders ? this->Occluders->GetMTime() : 0);
   vtkShadingCore::ReferenceScene scene;
   for (int i = 0; i < plan.Lights; ++i)
   {
@@ -193,6 +225,9 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   }
   const auto t0 = Clock::now();
   vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
+  vtkShadingScene::AppendOccluders(this->Occluders, scene.Meshes);
+  this->TracedOccluders = this->Occluders ? this->Occluders->GetMTime() : 0;
+  this->SceneMeshes = scene.Meshes.size();
   this->Traced = sources;
   if (!this->Rays)
   {
@@ -216,7 +251,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
 //------------------------------------------------------------------------------
 int32_t vtkBlinnPhongVisibilityStage::LastTriangle(size_t mesh) const
 {
-  return mesh + 1 < this->Traced.size() ? this->Rays->GetFirstTriangle(int32_t(mesh + 1))
+  return mesh + 1 < this->SceneMeshes ? this->Rays->GetFirstTriangle(int32_t(mesh + 1))
                                         : this->Rays->GetNumberOfTriangles();
 }
 
@@ -432,7 +467,7 @@ void vtkBlinnPhongVisibilityStage::ApplyUniforms(vtkShaderProgram* program,
   const Layout layout = program->IsUniformUsed("bpVisViewportSize")
     ? Layout::Pixel
     : (program->IsUniformUsed("bpVisPrimitiveOffset") ? Layout::Triangle : Layout::Vertex);
-  auto it = this->ByProp.find(prop);
+  auto it = this->ByProp.find(PropKey(prop, false));
   const bool found = this->TextureActive && it != this->ByProp.end() && it->second.Kind == layout;
   program->SetUniformi("bpVisOffset", found ? it->second.Offset : -1);
   program->SetUniformi("bpVisStride", std::max(1, this->Stride));
@@ -452,8 +487,8 @@ void vtkBlinnPhongVisibilityStage::ApplyUniforms(vtkShaderProgram* program,
   if (!found && !this->WarnedComposite && vtkCompositePolyDataMapper2::SafeDownCast(mapper))
   {
     vtkWarningWithObjectMacro(owner,
-      "Composite data sets are not in the ray-traced scene: they cast no shadows"
-      " and are not shadowed.");
+      "A composite data set of several blocks receives no shadows or ambient occlusion at Face"
+      " and Vertex frequency (its blocks still cast them; Fragment frequency shades it fully).");
     this->WarnedComposite = true;
   }
 }

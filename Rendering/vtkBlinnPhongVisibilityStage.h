@@ -33,6 +33,7 @@ class vtkAbstractMapper;
 class vtkObject;
 class vtkOpenGLBufferObject;
 class vtkOpenGLVertexArrayObject;
+class vtkPolyData;
 class vtkProp;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -74,6 +75,10 @@ public:
   void ApplyUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* vao, vtkObject* owner);
 
+  /// Surfaces (world coordinates) that occlude but are not drawn here, e.g. other ranks'.
+  void SetOccluders(vtkPolyData* occluders);
+  vtkPolyData* GetOccluders() const;
+
   /// After the delegate rendered: the texture unit is given back.
   void EndFrame();
   void ReleaseGraphicsResources(vtkWindow* w);
@@ -106,7 +111,9 @@ private:
   std::unique_ptr<vtkShadingCore::RayService> Rays;
   std::vector<vtkShadingScene::SceneMesh> Traced;
   std::vector<PropLayout> Layouts; // of Traced, this frame
-  std::unordered_map<vtkProp*, PropLayout> ByProp;
+  // Keyed by PropKey(): a prop's property keys, which an actor shares with the device actor that
+  // draws for it (ParaView's vtkPVLODActor), else the prop itself.
+  std::unordered_map<const void*, PropLayout> ByProp;
   std::vector<float> Values;
   int Stride = 0;
   int Viewport[4] = { 0, 0, 0, 0 }; // x, y, width, height of the traced pixels
@@ -114,6 +121,9 @@ private:
   vtkSmartPointer<vtkTextureObject> Texture;
   bool TextureActive = false;
   bool WarnedComposite = false;
+  vtkSmartPointer<vtkPolyData> Occluders;
+  vtkMTimeType TracedOccluders = 0; // the occluders' MTime in the scene (0: none)
+  size_t SceneMeshes = 0;           // meshes in the ray service's scene (Traced, then occluders)
 };
 
 #endif

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShadingSceneReader.h"
+#include "vtkShadingSceneExtras.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -258,7 +259,12 @@ std::vector<SceneMesh> Meshes(vtkRenderer* renderer)
       mapper->GetInputAlgorithm()->Update(); // bring the pipeline up to date, as a render would
     }
     vtkPolyData* pd = vtkPolyData::SafeDownCast(mapper->GetInput());
-    if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() == 0)
+    if (!pd)
+    {
+      AppendCompositeBlocks(actor, mapper, result); // composite data: its poly-data blocks
+      continue;
+    }
+    if (!pd->GetPoints() || pd->GetNumberOfPoints() == 0)
     {
       continue;
     }

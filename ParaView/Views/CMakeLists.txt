@@ -1,0 +1,8 @@
+# vtkShading::ParaViewViews (described by ParaView/Views/vtk.module; built only by the plugin).
+vtk_module_add_module(vtkShading::ParaViewViews
+  CLASSES
+    vtkPVBlinnPhongRenderView
+  SOURCES
+    vtkBlinnPhongSurfaceExchange.cxx
+  PRIVATE_HEADERS
+    vtkBlinnPhongSurfaceExchange.h)
