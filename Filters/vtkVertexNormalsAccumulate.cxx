@@ -295,7 +295,10 @@ struct BlockWorker
       switch (ch.Kind)
       {
         case PolyTriangles:
-          this->Triangles(TriangleRange<IdT>{ this->Polys.Conn, ch.Begin, ch.End, ch.SafeLoads },
+          // The chunk's cells are triangles, but the cells before it need not be: its
+          // connectivity starts at its first cell's offset, not at 3 x its first cell.
+          this->Triangles(TriangleRange<IdT>{ this->Polys.Conn + this->Polys.Offsets[ch.Begin], 0,
+                            ch.End - ch.Begin, ch.SafeLoads },
             block, degenerate);
           break;
         case PolyGeneral:
