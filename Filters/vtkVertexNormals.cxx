@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVertexNormalsAccumulate.h"
 #include "vtkVertexNormalsCellNormals.h"
 #include "vtkVertexNormalsPoints.h"
@@ -140,6 +141,26 @@ void vtkVertexNormals::SetFallbackNormal(double x, double y, double z)
     std::copy(n, n + 3, this->FallbackNormal);
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkVertexNormals::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const int ghosts = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  if (pieces > 1)
+  {
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + 1);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

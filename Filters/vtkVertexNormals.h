@@ -28,6 +28,12 @@
  * partitioning. Topology analysis is cached while the cells are unchanged, so animated points
  * re-run faster.
  *
+ * Distributed (several pieces): the filter asks its input for one ghost level more than it is
+ * asked for, so that where the pipeline provides ghost cells (e.g. vtkGhostCellsGenerator) every
+ * owned point sees all of its faces and gets the serial normal; the ghost arrays (vtkGhostType)
+ * are passed to the output, so the ghost points and cells stay marked. Without ghost cells the
+ * points on a piece's boundary see only that piece's faces.
+ *
  * Bad input (NaN or Inf points, out-of-range point ids, no points or no faces) reports a
  * vtkErrorMacro and produces an empty output.
  *
@@ -104,6 +110,9 @@ protected:
   ~vtkVertexNormals() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// In a piece of several: one ghost level more than asked for downstream, so that the owned
+  /// (and the asked-for ghost) points have every face around them.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Weighting = AREA;
   bool ComputeCellNormals = false;

@@ -21,9 +21,12 @@ using namespace vtkVertexNormalsPrivate;
 using vtkShadingCore::NormalWeighting;
 using vtkShadingCore::Vec3;
 
+// Sums in double: the corners are floats of similar magnitude, so their double sum is exact and
+// does not depend on the order of the cells (a piece of a distributed mesh, whose ghost cells
+// come last, gets the serial normals bit for bit).
 struct alignas(16) Accumulator
 {
-  float X, Y, Z, L1;
+  double X, Y, Z, L1;
 };
 
 inline bool InBlock(vtkIdType id, vtkIdType b0, vtkIdType bn)
@@ -38,6 +41,15 @@ inline void Add(Accumulator& a, const vtkShadingCore::Corner& c)
   a.Z += c.z;
   a.L1 += c.l1;
 }
+
+#if VTKSHADING_CORE_SSE2
+// (x, y, z, l1) of a corner added to an accumulator, in double.
+inline void AddCorner(double* q, __m128 c)
+{
+  _mm_store_pd(q, _mm_add_pd(_mm_load_pd(q), _mm_cvtps_pd(c)));
+  _mm_store_pd(q + 2, _mm_add_pd(_mm_load_pd(q + 2), _mm_cvtps_pd(_mm_movehl_ps(c, c))));
+}
+#endif
 
 // The sums of the points one block owns, [Begin, Begin + Size): Acc[i] belongs to point
 // Begin + i, and Acc[Size] is a sink slot that takes the corners of other points (never read).
@@ -81,14 +93,22 @@ VTKSHADING_HOT vtkIdType FinalizeBlock(
 #if VTKSHADING_CORE_SSE2
   for (; i + 4 <= n; i += 4)
   {
-    fallbacks += vtkShadingCore::sse::FinalizeNormals4(
-      reinterpret_cast<const float*>(acc + i), fallback, out + 3 * i);
+    alignas(16) float sums[16];
+    for (int k = 0; k < 4; ++k)
+    {
+      sums[4 * k] = static_cast<float>(acc[i + k].X);
+      sums[4 * k + 1] = static_cast<float>(acc[i + k].Y);
+      sums[4 * k + 2] = static_cast<float>(acc[i + k].Z);
+      sums[4 * k + 3] = static_cast<float>(acc[i + k].L1);
+    }
+    fallbacks += vtkShadingCore::sse::FinalizeNormals4(sums, fallback, out + 3 * i);
   }
 #endif
   for (; i < n; ++i)
   {
-    const float sum[3] = { acc[i].X, acc[i].Y, acc[i].Z };
-    if (!vtkShadingCore::FinalizeNormal(sum, acc[i].L1, fallback, out + 3 * i))
+    const float sum[3] = { static_cast<float>(acc[i].X), static_cast<float>(acc[i].Y),
+      static_cast<float>(acc[i].Z) };
+    if (!vtkShadingCore::FinalizeNormal(sum, static_cast<float>(acc[i].L1), fallback, out + 3 * i))
     {
       ++fallbacks;
     }
@@ -137,7 +157,7 @@ struct BlockWorker
   // misses overlap instead of queueing (prefetches of foreign addresses are harmless).
   template <typename TIdT>
   VTKSHADING_HOT void PrefetchTriangle(
-    const TIdT* far, vtkIdType b0, vtkIdType bn, const float* a) const
+    const TIdT* far, vtkIdType b0, vtkIdType bn, const double* a) const
   {
     const float* pts = reinterpret_cast<const float*>(this->Pts);
     for (int k = 0; k < 3; ++k)
@@ -159,7 +179,7 @@ struct BlockWorker
     const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
     const bool safeLoads = tris.SafeLoads;
     __m128 c[3];
-    float* a = reinterpret_cast<float*>(block.Acc);
+    double* a = reinterpret_cast<double*>(block.Acc);
     const float* pts = reinterpret_cast<const float*>(this->Pts);
     for (vtkIdType t = c0; t < c1; ++t)
     {
@@ -182,12 +202,12 @@ struct BlockWorker
         continue;
       }
       // Corners outside the block go to the sink slot at index bn (never read): no branches.
-      float* q0 = a + 4 * (v.In[0] ? v.Id[0] - b0 : bn);
-      float* q1 = a + 4 * (v.In[1] ? v.Id[1] - b0 : bn);
-      float* q2 = a + 4 * (v.In[2] ? v.Id[2] - b0 : bn);
-      _mm_store_ps(q0, _mm_add_ps(_mm_load_ps(q0), c[0]));
-      _mm_store_ps(q1, _mm_add_ps(_mm_load_ps(q1), c[1]));
-      _mm_store_ps(q2, _mm_add_ps(_mm_load_ps(q2), c[2]));
+      double* q0 = a + 4 * (v.In[0] ? v.Id[0] - b0 : bn);
+      double* q1 = a + 4 * (v.In[1] ? v.Id[1] - b0 : bn);
+      double* q2 = a + 4 * (v.In[2] ? v.Id[2] - b0 : bn);
+      AddCorner(q0, c[0]);
+      AddCorner(q1, c[1]);
+      AddCorner(q2, c[2]);
     }
   }
 #endif
@@ -425,7 +445,9 @@ float ContributionScale(const double bounds[6], int weighting)
   {
     scale = 1.0f;
   }
-  return scale;
+  // A power of two: scaling is then exact, so a piece of a mesh (other bounds) gets the normals
+  // of the whole mesh.
+  return std::ldexp(1.0f, std::ilogb(scale));
 }
 
 //------------------------------------------------------------------------------

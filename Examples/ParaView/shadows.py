@@ -19,9 +19,11 @@ ground = Plane(Origin=[-2, -2, 0], Point1=[2, -2, 0], Point2=[-2, 2, 0],
                XResolution=64, YResolution=64)
 ball = Sphere(Center=[0.3, 0.2, 0.8], Radius=0.5, ThetaResolution=48, PhiResolution=24)
 scene = AppendGeometry(Input=[ground, ball])
-# Pieces by space, so occluder (sphere) and receiver (plane) parts land on different ranks.
+# Pieces by space, so occluder (sphere) and receiver (plane) parts land on different ranks; one
+# ghost layer so that the normals at the seams equal the serial ones.
 pieces = ExtractSurface(Input=RedistributeDataSet(Input=scene))
-normals = VertexNormals(Input=pieces, Weighting='Angle')
+ghosts = GhostCellsGenerator(Input=pieces)
+normals = VertexNormals(Input=ghosts, Weighting='Angle')
 
 view = CreateView('BlinnPhongRenderView')
 view.ViewSize = [320, 240]
