@@ -22,6 +22,7 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 # modules against ParaView's VTK 9.2 in ParaView/, instead of the VTK 9.1 build below.
 option(VTKSHADING_PARAVIEW_PLUGIN "Build the ParaView 5.11 plugin (ParaView/)" OFF)
 if (VTKSHADING_PARAVIEW_PLUGIN)
+  enable_testing() # here, so that ctest finds the plugin's tests from the build folder
   add_subdirectory(ParaView)
   return ()
 endif ()

@@ -7,7 +7,10 @@ and the view renders the normals-colored bunny.
       Testing/Data/bunny.ply out.png [ghosts|noghosts]
 
 Prints one line per weighting: vtkshading-normals weighting=... ghosts=... max_error_degrees=...
-owned_points=... (the owned points found in the serial mesh by their coordinates).
+owned_points=... (the owned points found in the serial mesh by their coordinates), then the check
+line `vtkshading-check: ok` when, with ghosts, every weighting is within 1e-5 degrees of the
+serial normals, and without ghosts, at more than one rank, some normal is more than 1 degree off
+(the seams the ghosts remove).
 """
 import math
 import sys
@@ -54,6 +57,14 @@ for weighting in ['Uniform', 'Area', 'Angle', 'Max']:
     print('vtkshading-normals weighting=%s ghosts=%d max_error_degrees=%.3g owned_points=%d'
           ' serial_points=%d' % (weighting, use_ghosts, worst[weighting], len(rows),
                                  serial.GetNumberOfPoints()))
+
+ranks = sm.ActiveConnection.GetNumberOfDataPartitions()
+if use_ghosts:
+    ok = max(worst.values()) <= 1e-5
+else:
+    ok = ranks < 2 or min(worst.values()) > 1.0
+print('vtkshading-check: %s (ranks=%d ghosts=%d worst=%.3g degrees)'
+      % ('ok' if ok else 'FAILED', ranks, use_ghosts, max(worst.values())))
 
 view = CreateView('BlinnPhongRenderView')
 view.ViewSize = [300, 300]

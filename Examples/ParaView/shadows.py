@@ -3,8 +3,12 @@ positional light, at Fragment frequency with shadows and ambient occlusion. Unde
 and the sphere are split into pieces (D3), so the sphere's shadow falls on pieces other ranks
 hold; the view's surface exchange makes it exact.
 
-  mpirun -np 2 build/paraview/bin/vtkshading-pvbatch Examples/ParaView/shadows.py out.png
+  mpirun -np 2 build/paraview/bin/vtkshading-pvbatch Examples/ParaView/shadows.py out.png \
+      [Face|Vertex|Fragment] [exchange|noexchange]
+
+Prints the frame time and, on rank 0, the bytes of the last surface exchange.
 """
+import re
 import sys
 import time
 
@@ -14,6 +18,7 @@ LoadDistributedPlugin('vtkShading', ns=globals())  # noqa: F405
 
 out = sys.argv[1] if len(sys.argv) > 1 else 'shadows.png'
 frequency = sys.argv[2] if len(sys.argv) > 2 else 'Fragment'
+exchange = (sys.argv[3] if len(sys.argv) > 3 else 'exchange') == 'exchange'
 
 ground = Plane(Origin=[-2, -2, 0], Point1=[2, -2, 0], Point2=[-2, 2, 0],
                XResolution=64, YResolution=64)
@@ -33,6 +38,7 @@ view.UseColorPaletteForBackground = 0
 view.ShadingFrequency = frequency
 view.Shadows = 1
 view.AmbientOcclusionSamples = 4
+view.ExchangeSurfaces = int(exchange)
 view.UseLight = 0  # no light kit: only the positional light below
 display = Show(normals, view)
 display.Ambient = 0.2
@@ -61,4 +67,15 @@ for i in range(frames):
     Render(view)
 frame = (time.perf_counter() - start) / frames
 SaveScreenshot(out, view, ImageResolution=[320, 240])
-print('vtkshading-example shadows frequency=%s frame_seconds=%.4f' % (frequency, frame))
+state = str(view.GetClientSideObject())
+
+
+def field(name):
+    m = re.search(r'\b%s: (\d+)' % name, state)
+    return int(m.group(1)) if m else -1
+
+
+print('vtkshading-example shadows frequency=%s frame_seconds=%.4f exchange=%d'
+      ' rank0_bytes_sent=%d rank0_bytes_received=%d exchanges=%d'
+      % (frequency, frame, exchange, field('ExchangeBytesSent'),
+         field('ExchangeBytesReceived'), field('NumberOfExchanges')))

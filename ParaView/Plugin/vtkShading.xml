@@ -78,6 +78,15 @@
           number_of_elements="1" default_values="0" panel_visibility="advanced">
         <Documentation>Length of the AO rays (0: a tenth of the scene's diagonal).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ExchangeSurfaces" command="SetExchangeSurfaces"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Under MPI, every rank receives the other ranks' visible surfaces for its shadow and AO
+          rays (their memory: 24 bytes a point, 32 a triangle). Off, shadows stop at piece
+          boundaries.
+        </Documentation>
+      </IntVectorProperty>
     </RenderViewProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -105,7 +105,8 @@ void vtkPVBlinnPhongRenderView::AboutToRenderOnLocalProcess(bool interactive)
                                        : this->GetUseDistributedRenderingForRender();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const bool rays = this->BlinnPhongShadows || this->Pass->GetAmbientOcclusionSamples() > 0;
-  if (distributed && rays && controller && controller->GetNumberOfProcesses() > 1)
+  if (this->ExchangeSurfaces && distributed && rays && controller &&
+    controller->GetNumberOfProcesses() > 1)
   {
     this->Pass->SetOccluders(this->Exchange->Exchange(controller, ren));
   }
@@ -121,7 +122,9 @@ void vtkPVBlinnPhongRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BlinnPhongShadows: " << this->BlinnPhongShadows << "\n";
+  os << indent << "ExchangeSurfaces: " << this->ExchangeSurfaces << "\n";
   os << indent << "NumberOfExchanges: " << this->Exchange->GetNumberOfExchanges() << "\n";
+  os << indent << "ExchangeBytesSent: " << this->Exchange->GetBytesSent() << "\n";
   os << indent << "ExchangeBytesReceived: " << this->Exchange->GetBytesReceived() << "\n";
   os << indent << "BlinnPhongPass:\n";
   this->Pass->PrintSelf(os, indent.GetNextIndent());

@@ -49,6 +49,16 @@ public:
   double GetAmbientOcclusionDistance();
   ///@}
 
+  ///@{
+  /**
+   * Under MPI, give every rank the other ranks' visible surfaces for its shadow and AO rays
+   * (default on). Off, each rank traces only its own piece: shadows stop at piece boundaries
+   * (for comparison only).
+   */
+  vtkSetMacro(ExchangeSurfaces, bool);
+  vtkGetMacro(ExchangeSurfaces, bool);
+  ///@}
+
   /// The view's pass (its counters: rays, BVH builds).
   vtkBlinnPhongPass* GetBlinnPhongPass();
 
@@ -67,6 +77,7 @@ protected:
   void AboutToRenderOnLocalProcess(bool interactive) override;
 
   int BlinnPhongShadows = 0;
+  bool ExchangeSurfaces = true;
 
 private:
   vtkPVBlinnPhongRenderView(const vtkPVBlinnPhongRenderView&) = delete;
