@@ -252,7 +252,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
 int32_t vtkBlinnPhongVisibilityStage::LastTriangle(size_t mesh) const
 {
   return mesh + 1 < this->SceneMeshes ? this->Rays->GetFirstTriangle(int32_t(mesh + 1))
-                                        : this->Rays->GetNumberOfTriangles();
+                                      : this->Rays->GetNumberOfTriangles();
 }
 
 //------------------------------------------------------------------------------

@@ -35,6 +35,7 @@ endforeach ()
 set(_vtkshading_unit_tests
   TestVertexNormals
   TestVertexNormalsHardCases
+  TestVertexNormalsPieces
   TestShadingReferenceRenderer
   TestLightVisibility
   TestLightVisibilityHardCases)

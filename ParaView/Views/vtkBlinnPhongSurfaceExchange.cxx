@@ -129,8 +129,8 @@ vtkPolyData* vtkBlinnPhongSurfaceExchange::Exchange(
   }
   std::vector<double> allPoints(static_cast<size_t>(points) + 1);
   std::vector<vtkIdType> allCells(static_cast<size_t>(cells) + 1);
-  controller->AllGatherV(mine.Points.data(), allPoints.data(), sizes[0], pointLengths.data(),
-    pointOffsets.data());
+  controller->AllGatherV(
+    mine.Points.data(), allPoints.data(), sizes[0], pointLengths.data(), pointOffsets.data());
   controller->AllGatherV(
     mine.Cells.data(), allCells.data(), sizes[1], cellLengths.data(), cellOffsets.data());
 
@@ -154,11 +154,10 @@ vtkPolyData* vtkBlinnPhongSurfaceExchange::Exchange(
     const vtkIdType* c = allCells.data() + cellOffsets[r];
     UnpackCells(c + 2, c + 2 + c[0], shift, polys);
     UnpackCells(c + 2 + c[0], c + 2 + c[0] + c[1], shift, strips);
-    this->BytesReceived += pointLengths[r] * vtkIdType(sizeof(double)) +
-      cellLengths[r] * vtkIdType(sizeof(vtkIdType));
+    this->BytesReceived +=
+      pointLengths[r] * vtkIdType(sizeof(double)) + cellLengths[r] * vtkIdType(sizeof(vtkIdType));
   }
-  this->BytesSent =
-    sizes[0] * vtkIdType(sizeof(double)) + sizes[1] * vtkIdType(sizeof(vtkIdType));
+  this->BytesSent = sizes[0] * vtkIdType(sizeof(double)) + sizes[1] * vtkIdType(sizeof(vtkIdType));
   this->Occluders = vtkSmartPointer<vtkPolyData>::New();
   this->Occluders->SetPoints(pts);
   this->Occluders->SetPolys(polys);

@@ -6,7 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType Filt
 find_package(X11 REQUIRED)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
-  TestShadingFigures.cxx TestPassEffects.cxx)
+  TestShadingFigures.cxx TestPassEffects.cxx TestPassComposite.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
@@ -31,6 +31,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassMapperFeatures:AllFrequencies/Robust.*"
   "BlinnPhongPassMatchesReference:MatchesReference.*"
   "BlinnPhongPassEffects:Effects.*"
+  "BlinnPhongPassComposite:Composite.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
