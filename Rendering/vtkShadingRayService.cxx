@@ -24,8 +24,7 @@ struct RayService::Internals
   // Concatenated triangles: mesh index and triangle index within the mesh.
   std::vector<int32_t> TriMesh;
   std::vector<int32_t> TriLocal;
-  std::vector<int32_t> TriFirst;         // first concatenated triangle of each mesh
-  std::vector<uint64_t> VertexKeyOffset; // first concatenated vertex of each mesh
+  std::vector<int32_t> TriFirst; // first concatenated triangle of each mesh
 
   void Report(const std::string& message) const
   {
@@ -183,7 +182,6 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.TriMesh.clear();
   in.TriLocal.clear();
   in.TriFirst.clear();
-  in.VertexKeyOffset.clear();
   if (!in.EnsureDevice())
   {
     return false;
@@ -196,11 +194,8 @@ bool RayService::SetScene(const ReferenceScene& scene)
     return false; // the device's error function has reported why
   }
   rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
-  uint64_t vertexBase = 0;
   for (size_t k = 0; k < scene.Meshes.size(); ++k)
   {
-    in.VertexKeyOffset.push_back(vertexBase);
-    vertexBase += scene.Meshes[k].Points.size();
     in.AddMesh(scene.Meshes[k], static_cast<int32_t>(k));
   }
   rtcCommitScene(in.Scene);
@@ -452,12 +447,6 @@ std::array<uint32_t, 3> RayService::TriangleVertices(int32_t global) const
   return { t.x, t.y, t.z };
 }
 
-uint64_t RayService::VertexKey(int32_t mesh, uint32_t vertex, bool back) const
-{
-  return (2 * (this->Internal->VertexKeyOffset[mesh] + vertex) + (back ? 1 : 0)) |
-    (uint64_t(1) << 62);
-}
-
 namespace
 {
 // The float (re-centred) vertices of a triangle, as Embree stores them.
@@ -489,7 +478,7 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   sp.Ng = fn;
   sp.N = TowardEye(fn, fn, sp.P, eye);
   sp.Error = InterpolationErrorBound(q, third);
-  sp.Key = static_cast<uint64_t>(global);
+  sp.Key = PositionKey(sp.P, 1); // by position: the same for any numbering of the meshes
   return sp;
 }
 
@@ -509,7 +498,7 @@ ShadePoint RayService::VertexShadePoint(
   sp.N = back ? -nv : nv;
   sp.Ng = sp.N; // a vertex has no face: offset along its normal
   sp.Error = InterpolationErrorBound(qv, one);
-  sp.Key = this->VertexKey(mesh, vertex, back);
+  sp.Key = PositionKey(sp.P, back ? 3 : 2); // by position: the same for any numbering
   return sp;
 }
 

@@ -183,11 +183,10 @@ public:
   glm::dvec3 GetCenter() const;
 
   /// Triangles in the concatenated list, the first one of each mesh, a triangle's vertex ids (in
-  /// its mesh), and the AO key of a vertex shading point.
+  /// its mesh). (Shading points' AO keys come from their positions: PositionKey.)
   int32_t GetNumberOfTriangles() const;
   int32_t GetFirstTriangle(int32_t mesh) const;
   std::array<uint32_t, 3> TriangleVertices(int32_t global) const;
-  uint64_t VertexKey(int32_t mesh, uint32_t vertex, bool back) const;
 
 private:
   struct Internals;

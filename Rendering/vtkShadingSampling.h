@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace vtkShadingCore
 {
@@ -42,6 +43,24 @@ inline double HashUnit(uint64_t x)
   x *= 0xc4ceb9fe1a85ec53ull;
   x ^= x >> 33;
   return static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/**
+ * A point key from a position (the bits of its three doubles) and a tag (e.g. the side of a
+ * vertex): the same point gets the same AO rotation whatever its index, so the pieces of a
+ * distributed mesh (other numbering, other order) trace the serial mesh's rays.
+ */
+inline uint64_t PositionKey(const glm::dvec3& p, uint64_t tag)
+{
+  uint64_t key = tag * 0x9e3779b97f4a7c15ull;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double v = p[k] == 0.0 ? 0.0 : p[k]; // -0 and +0 alike
+    uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof(bits));
+    key ^= bits + 0x9e3779b97f4a7c15ull + (key << 6) + (key >> 2);
+  }
+  return key;
 }
 
 /**
