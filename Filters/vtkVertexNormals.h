@@ -34,6 +34,12 @@
  * data's own MTime and the number of points. Editing ids in place therefore needs Modified() on
  * the edited array (or the cell array, or the poly data), as VTK requires anyway.
  *
+ * Distributed (several pieces): the filter asks its input for one ghost level more than it is
+ * asked for, so that where the pipeline provides ghost cells (e.g. vtkGhostCellsGenerator) every
+ * owned point sees all of its faces and gets the serial normal; the ghost arrays (vtkGhostType)
+ * are passed to the output, so the ghost points and cells stay marked. Without ghost cells the
+ * points on a piece's boundary see only that piece's faces.
+ *
  * Bad input (NaN or Inf points, out-of-range or negative point ids in any cell array, including
  * vertex and line cells, cell arrays whose offsets do not start at 0, decrease or do not end at
  * the connectivity size, no points or no faces) reports a vtkErrorMacro and produces an empty
@@ -112,6 +118,9 @@ protected:
   ~vtkVertexNormals() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// In a piece of several: one ghost level more than asked for downstream, so that the owned
+  /// (and the asked-for ghost) points have every face around them.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Weighting = AREA;
   bool ComputeCellNormals = false;

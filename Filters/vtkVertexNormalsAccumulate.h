@@ -22,9 +22,12 @@ struct PointsView;
 class TopologyCache;
 
 // One point's running sum: the contribution vector and the sum of the contributions' L1 norms.
+// Sums in double: the corners are floats of similar magnitude, so their double sum is exact and
+// does not depend on the order of the cells (a piece of a distributed mesh, whose ghost cells
+// come last, gets the serial normals bit for bit).
 struct alignas(16) Accumulator
 {
-  float X, Y, Z, L1;
+  double X, Y, Z, L1;
 };
 
 // Per-thread accumulator blocks, kept by the filter between executions: a vtkSMPThreadLocal is

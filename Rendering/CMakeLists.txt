@@ -50,9 +50,12 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingReferenceRenderer
   NOWRAP_HEADERS
     vtkShadingEnums.h
+    vtkShadingSurfaces.h
   SOURCES
+    vtkShadingSurfaces.cxx
     vtkShadingSceneReader.cxx
     vtkBlinnPhongFaceBuffers.cxx
+    vtkShadingSceneExtras.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
     vtkBlinnPhongShaderBuilder.cxx
@@ -61,6 +64,7 @@ vtk_module_add_module(vtkShading::Rendering
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
+    vtkShadingSceneExtras.h
     vtkShadingSettingChecks.h
     vtkBlinnPhongFaceBuffers.h
     vtkBlinnPhongScenePlan.h

@@ -88,6 +88,7 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->MaximumCacheMemory << ")\n";
   os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
+  os << indent << "Occluders: " << this->GetOccluders() << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }
 
@@ -226,6 +227,21 @@ void vtkBlinnPhongPass::RemoveActorSpecularPower(vtkActor* actor)
     actor->GetPropertyKeys()->Remove(vtkShadingActorKeys::SPECULAR_POWER());
     actor->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetOccluders(vtkPolyData* occluders)
+{
+  if (this->Internal->Visibility.GetOccluders() != occluders)
+  {
+    this->Internal->Visibility.SetOccluders(occluders);
+    this->Modified();
+  }
+}
+
+vtkPolyData* vtkBlinnPhongPass::GetOccluders()
+{
+  return this->Internal->Visibility.GetOccluders();
 }
 
 //------------------------------------------------------------------------------

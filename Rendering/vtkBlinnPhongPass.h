@@ -54,8 +54,11 @@
  * - the Embree scene holds every visible lit surface actor whose input is a vtkPolyData (its
  *   actor matrix applied, re-centred in double before the float BVH) and is rebuilt only when an
  *   actor, its data (MTime), its matrix, its visibility or its opacity changes; the visibility
- *   values are kept across frames (see SetUseVisibilityCache). Composite data sets neither cast
- *   nor receive shadows (a warning says so).
+ *   values are kept across frames (see SetUseVisibilityCache).
+ *   The poly-data blocks of a composite data set (vtkCompositePolyDataMapper2) are traced like
+ *   separate actors: they cast and receive shadows and AO at every frequency, except that a
+ *   composite of several blocks receives none at Face and Vertex frequency (a warning says so;
+ *   its blocks still cast them). SetOccluders() adds surfaces that only occlude.
  * - translucent occluders transmit: a shadow or AO ray that crosses surfaces of opacities a1,
  *   a2, ... carries prod(1 - ai) of the light (each crossing counts: a closed translucent box
  *   passes (1 - a)^2; opacity 1 blocks), with an Embree occlusion filter on the translucent
@@ -102,6 +105,7 @@
 
 class vtkActor;
 class vtkInformationDoubleKey;
+class vtkPolyData;
 class vtkRenderer;
 
 class VTKSHADINGRENDERING_EXPORT vtkBlinnPhongPass : public vtkOpenGLRenderPass
@@ -233,6 +237,17 @@ public:
    */
   void SetMaximumVisibilityBufferSize(vtkIdType values);
   vtkGetMacro(MaximumVisibilityBufferSize, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Occluders: surfaces in world coordinates (points, polygons and strips) that cast shadows and
+   * occlude ambient-occlusion rays but are not drawn by this renderer, e.g. the surfaces the other
+   * ranks of a distributed render draw (vtkShadingSurfaces::Collect gives a renderer's). Their
+   * MTime is part of the scene's: a new or modified set rebuilds the BVH. Default none.
+   */
+  void SetOccluders(vtkPolyData* occluders);
+  vtkPolyData* GetOccluders();
   ///@}
 
   /**

@@ -26,11 +26,10 @@ struct RayService::Internals
   // Concatenated triangles: mesh index and triangle index within the mesh.
   std::vector<int32_t> TriMesh;
   std::vector<int32_t> TriLocal;
-  std::vector<int32_t> TriFirst;         // first concatenated triangle of each mesh
-  std::vector<uint64_t> VertexKeyOffset; // first concatenated vertex of each mesh
-  std::vector<float> Opacity;            // of each mesh (geometry id), clamped to [0, 1]
-  bool Transmission = false;             // some mesh has Opacity < 1
-  bool FilterSupported = true;           // this Embree calls filter functions
+  std::vector<int32_t> TriFirst; // first concatenated triangle of each mesh
+  std::vector<float> Opacity;    // of each mesh (geometry id), clamped to [0, 1]
+  bool Transmission = false;     // some mesh has Opacity < 1
+  bool FilterSupported = true;   // this Embree calls filter functions
 
   void Report(const std::string& message) const
   {
@@ -205,7 +204,6 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.TriMesh.clear();
   in.TriLocal.clear();
   in.TriFirst.clear();
-  in.VertexKeyOffset.clear();
   in.Opacity.clear();
   in.Transmission = false;
   if (!in.EnsureDevice())
@@ -223,11 +221,8 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.Transmission = in.FilterSupported &&
     std::any_of(scene.Meshes.begin(), scene.Meshes.end(),
       [](const ReferenceMesh& m) { return m.Opacity < 1.0; });
-  uint64_t vertexBase = 0;
   for (size_t k = 0; k < scene.Meshes.size(); ++k)
   {
-    in.VertexKeyOffset.push_back(vertexBase);
-    vertexBase += scene.Meshes[k].Points.size();
     in.AddMesh(scene.Meshes[k], static_cast<int32_t>(k));
   }
   rtcCommitScene(in.Scene);
@@ -491,12 +486,6 @@ std::array<uint32_t, 3> RayService::TriangleVertices(int32_t global) const
   return { t.x, t.y, t.z };
 }
 
-uint64_t RayService::VertexKey(int32_t mesh, uint32_t vertex, bool back) const
-{
-  return (2 * (this->Internal->VertexKeyOffset[mesh] + vertex) + (back ? 1 : 0)) |
-    (uint64_t(1) << 62);
-}
-
 namespace
 {
 // The float (re-centred) vertices of a triangle, as Embree stores them.
@@ -528,7 +517,7 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   sp.Ng = fn;
   sp.N = TowardEye(fn, fn, sp.P, eye);
   sp.Error = InterpolationErrorBound(q, third);
-  sp.Key = static_cast<uint64_t>(global);
+  sp.Key = PositionKey(sp.P, 1); // by position: the same for any numbering of the meshes
   return sp;
 }
 
@@ -548,7 +537,7 @@ ShadePoint RayService::VertexShadePoint(
   sp.N = back ? -nv : nv;
   sp.Ng = sp.N; // a vertex has no face: offset along its normal
   sp.Error = InterpolationErrorBound(qv, one);
-  sp.Key = this->VertexKey(mesh, vertex, back);
+  sp.Key = PositionKey(sp.P, back ? 3 : 2); // by position: the same for any numbering
   return sp;
 }
 

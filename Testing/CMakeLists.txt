@@ -37,6 +37,7 @@ set(_vtkshading_unit_tests
   TestVertexNormalsHardCases
   TestVertexNormalsReliability
   TestVertexNormalsThreads
+  TestVertexNormalsPieces
   TestShadingReferenceRenderer
   TestLightVisibility
   TestLightVisibilityHardCases)
