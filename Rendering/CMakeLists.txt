@@ -8,6 +8,7 @@ add_library(vtkShadingRenderingCore STATIC
   vtkBlinnPhongCore.h
   vtkShadingEnums.h
   vtkShadingFloat.h
+  vtkShadingTestHooks.h
   vtkShadingSampling.h
   vtkShadingRayService.h
   vtkShadingRayService.cxx

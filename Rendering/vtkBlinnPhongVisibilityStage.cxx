@@ -471,6 +471,9 @@ void vtkBlinnPhongVisibilityStage::EndFrame()
 //------------------------------------------------------------------------------
 void vtkBlinnPhongVisibilityStage::ReleaseGraphicsResources(vtkWindow* w)
 {
+  // The Embree device and scene go with the GL objects (the next frame rebuilds them).
+  this->Rays.reset();
+  this->Traced.clear();
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(w);

@@ -131,6 +131,34 @@ inline bool IsFiniteAsFloat(const glm::dvec3& v)
     std::isfinite(static_cast<float>(v.z));
 }
 
+/**
+ * Embree's range: the largest magnitude a ray's origin and direction components and a vertex
+ * coordinate may have. Embree's own bound is FLT_LARGE (1.844e18f): its ray.valid() assertion
+ * (which Debian's build keeps) aborts on a ray beyond it, and its builders drop vertices beyond
+ * it. The service keeps a margin below it, so values computed near the bound stay inside.
+ */
+constexpr double kEmbreeLargest = 1.0e18;
+
+/// True when v, rounded to float, is finite and within Embree's range (every component).
+inline bool IsInEmbreeRange(const glm::dvec3& v)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const float f = static_cast<float>(v[k]);
+    if (!(std::fabs(f) <= static_cast<float>(kEmbreeLargest)))
+    {
+      return false; // NaN, infinite or too large
+    }
+  }
+  return true;
+}
+
+/// True when t is a ray extent Embree accepts: not NaN and >= 0 (+infinity is allowed).
+inline bool IsValidRayExtent(float t)
+{
+  return t >= 0.0f;
+}
+
 } // namespace vtkShadingCore
 
 #endif

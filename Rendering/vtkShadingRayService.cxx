@@ -3,6 +3,7 @@
 
 #include "vtkShadingFloat.h"
 #include "vtkShadingSampling.h"
+#include "vtkShadingTestHooks.h"
 
 #include <embree3/rtcore.h>
 
@@ -40,6 +41,7 @@ struct RayService::Internals
     {
       rtcReleaseScene(this->Scene);
       this->Scene = nullptr;
+      --TestHooks::LiveEmbreeScenes();
     }
   }
   ~Internals()
@@ -48,6 +50,7 @@ struct RayService::Internals
     if (this->Device)
     {
       rtcReleaseDevice(this->Device);
+      --TestHooks::LiveEmbreeDevices();
     }
   }
   bool EnsureDevice();
@@ -96,13 +99,15 @@ bool RayService::Internals::EnsureDevice()
 {
   if (!this->Device)
   {
-    this->Device = rtcNewDevice(nullptr);
+    const bool injected = TestHooks::Injected(TestHooks::DeviceCreation);
+    this->Device = injected ? nullptr : rtcNewDevice(nullptr);
     if (!this->Device)
     {
       this->Report(std::string("Embree device creation failed (") +
-        EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")");
+        (injected ? "injected fault" : EmbreeErrorName(rtcGetDeviceError(nullptr))) + ")");
       return false;
     }
+    ++TestHooks::LiveEmbreeDevices();
     rtcSetDeviceErrorFunction(this->Device, &OnEmbreeError, &this->OnError);
   }
   return true;
@@ -138,12 +143,16 @@ void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
     geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.Triangles.size()));
   if (v && idx)
   {
+    // A vertex outside Embree's range (kEmbreeLargest) is stored as NaN: Embree skips the
+    // triangles that use it, as it skips the non-finite ones.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
     for (size_t i = 0; i < m.Points.size(); ++i)
     {
       const glm::dvec3 q = m.Points[i] - this->Center;
-      v[3 * i] = static_cast<float>(q.x);
-      v[3 * i + 1] = static_cast<float>(q.y);
-      v[3 * i + 2] = static_cast<float>(q.z);
+      const bool ok = IsInEmbreeRange(q);
+      v[3 * i] = ok ? static_cast<float>(q.x) : nan;
+      v[3 * i + 1] = ok ? static_cast<float>(q.y) : nan;
+      v[3 * i + 2] = ok ? static_cast<float>(q.z) : nan;
     }
     std::fill(v + 3 * m.Points.size(), v + 3 * (m.Points.size() + 2), 0.0f);
     for (size_t t = 0; t < m.Triangles.size(); ++t)
@@ -184,8 +193,27 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.TriLocal.clear();
   in.TriFirst.clear();
   in.VertexKeyOffset.clear();
+  for (size_t k = 0; k < scene.Meshes.size(); ++k)
+  {
+    const ReferenceMesh& m = scene.Meshes[k];
+    const size_t np = m.Points.size();
+    const bool normalsOk = m.Normals.size() == np;
+    const auto bad = std::find_if(m.Triangles.begin(), m.Triangles.end(),
+      [np](const glm::u32vec3& t) { return t.x >= np || t.y >= np || t.z >= np; });
+    if (!normalsOk || bad != m.Triangles.end() || np > 0xFFFFFFF0u)
+    {
+      in.Report("mesh " + std::to_string(k) + ": " +
+        (normalsOk
+            ? "triangle " + std::to_string(bad - m.Triangles.begin()) +
+              " has a vertex id out of range [0, " + std::to_string(np) + ")"
+            : std::to_string(m.Normals.size()) + " normals for " + std::to_string(np) + " points"));
+      in.Data.Meshes.clear(); // nothing of it is ever indexed
+      return false;
+    }
+  }
   if (!in.EnsureDevice())
   {
+    in.Data.Meshes.clear();
     return false;
   }
   in.Recentre(scene);
@@ -193,8 +221,10 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.Scene = rtcNewScene(in.Device);
   if (!in.Scene)
   {
+    in.Data.Meshes.clear();
     return false; // the device's error function has reported why
   }
+  ++TestHooks::LiveEmbreeScenes();
   rtcSetSceneBuildQuality(in.Scene, RTC_BUILD_QUALITY_HIGH);
   uint64_t vertexBase = 0;
   for (size_t k = 0; k < scene.Meshes.size(); ++k)
@@ -204,9 +234,18 @@ bool RayService::SetScene(const ReferenceScene& scene)
     in.AddMesh(scene.Meshes[k], static_cast<int32_t>(k));
   }
   rtcCommitScene(in.Scene);
-  if (rtcGetDeviceError(in.Device) != RTC_ERROR_NONE)
+  const bool injected = TestHooks::Injected(TestHooks::SceneCommit);
+  if (rtcGetDeviceError(in.Device) != RTC_ERROR_NONE || injected)
   {
+    if (injected)
+    {
+      in.Report("Embree scene commit failed (injected fault)");
+    }
     in.ReleaseScene(); // reported by the error function; no half-built scene is traced
+    in.Data.Meshes.clear();
+    in.TriMesh.clear();
+    in.TriLocal.clear();
+    in.TriFirst.clear();
     return false;
   }
   ++this->BVHBuilds;
@@ -281,7 +320,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   {
     const float tf =
       tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
-    if (!IsFiniteAsFloat(org) || !IsFiniteAsFloat(dir) || !(tf >= 0.0f))
+    if (!IsInEmbreeRange(org) || !IsInEmbreeRange(dir) || !IsValidRayExtent(tf))
     {
       ++skipped;
       return;
@@ -366,9 +405,11 @@ void RayService::ComputeVisibility(
   thread_local std::vector<RTCRay> rays;
   thread_local std::vector<OcclusionTarget> targets;
   thread_local std::vector<uint32_t> open;
+  thread_local std::vector<uint32_t> traced; // AO rays traced per point (the others: skipped)
   rays.clear();
   targets.clear();
   open.assign(ao ? n : 0, 0);
+  traced.assign(ao ? n : 0, 0);
   const double aoDistance = in.AODistance();
   for (size_t i = 0; i < n; ++i)
   {
@@ -400,13 +441,18 @@ void RayService::ComputeVisibility(
     {
       ++counts.AO;
       open[t.Point] += occluded ? 0 : 1;
+      ++traced[t.Point];
     }
   }
   if (ao)
   {
     for (size_t i = 0; i < n; ++i)
     {
-      out[i][stride - 1] = static_cast<float>(static_cast<double>(open[i]) / sc.AOSamples);
+      // A skipped AO ray (not finite, or out of Embree's range) counts as unoccluded, as a
+      // skipped shadow ray leaves its light unshadowed.
+      const uint32_t skipped = static_cast<uint32_t>(sc.AOSamples) - traced[i];
+      out[i][stride - 1] =
+        static_cast<float>(static_cast<double>(open[i] + skipped) / sc.AOSamples);
     }
   }
 }
@@ -554,7 +600,7 @@ bool MakePrimaryRay(const glm::dvec3& org, const glm::dvec3& dir, RTCRayHit& rh)
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  return IsFiniteAsFloat(org) && IsFiniteAsFloat(dir) &&
+  return IsInEmbreeRange(org) && IsInEmbreeRange(dir) &&
     (rh.ray.dir_x != 0.0f || rh.ray.dir_y != 0.0f || rh.ray.dir_z != 0.0f);
 }
 }

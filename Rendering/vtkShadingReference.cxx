@@ -2,9 +2,12 @@
 #include "vtkShadingReference.h"
 
 #include "vtkShadingFloat.h"
+#include "vtkShadingTestHooks.h"
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <string>
 
 namespace vtkShadingCore
 {
@@ -149,24 +152,49 @@ ReferenceImage ReferenceRenderer::Render(
   const ReferenceCamera& camera, int width, int height, ShadingFrequency frequency) const
 {
   ReferenceImage img;
-  img.Width = std::max(0, width);
-  img.Height = std::max(0, height);
-  const size_t n = static_cast<size_t>(img.Width) * img.Height;
-  const glm::dvec3 background = this->Rays.GetScene().Background;
-  img.RGB.resize(3 * n);
-  for (size_t p = 0; p < n; ++p)
+  const long long w = std::max(0, width), h = std::max(0, height);
+  if (w * h > kMaxReferencePixels)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      img.RGB[3 * p + k] = static_cast<float>(background[k]);
-    }
-  }
-  img.Triangle.assign(n, -1);
-  img.Mesh.assign(n, -1);
-  if (!this->Rays.HasScene() || n == 0)
-  {
+    img.Error = "an image of " + std::to_string(w) + " x " + std::to_string(h) +
+      " pixels is over the reference renderer's limit of " + std::to_string(kMaxReferencePixels) +
+      " pixels";
     return img;
   }
+  try
+  {
+    TestHooks::MaybeFailAllocation();
+    img.Width = static_cast<int>(w);
+    img.Height = static_cast<int>(h);
+    const size_t n = static_cast<size_t>(w * h);
+    const glm::dvec3 background = Clamp01(this->Rays.GetScene().Background);
+    img.RGB.resize(3 * n);
+    for (size_t p = 0; p < n; ++p)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        img.RGB[3 * p + k] = static_cast<float>(background[k]);
+      }
+    }
+    img.Triangle.assign(n, -1);
+    img.Mesh.assign(n, -1);
+    if (this->Rays.HasScene() && n > 0)
+    {
+      this->Trace(camera, frequency, img);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    const std::string error =
+      "out of memory for an image of " + std::to_string(w) + " x " + std::to_string(h) + " pixels";
+    img = ReferenceImage();
+    img.Error = error;
+  }
+  return img;
+}
+
+void ReferenceRenderer::Trace(
+  const ReferenceCamera& camera, ShadingFrequency frequency, ReferenceImage& img) const
+{
   ImageLoop loop(*this, camera, img, frequency);
   const std::vector<glm::dvec3> origins(static_cast<size_t>(img.Width), camera.Position);
   std::vector<glm::dvec3> directions(static_cast<size_t>(img.Width));
@@ -199,7 +227,6 @@ ReferenceImage ReferenceRenderer::Render(
       }
     }
   }
-  return img;
 }
 
 } // namespace vtkShadingCore

@@ -25,7 +25,10 @@
  * terminator (where the interpolated normal still faces the light but the facet does not) are
  * shadowed by their neighbours; this is the geometry's own answer and is not hidden.
  *
- * Pixels whose primary ray is not finite get the background and are counted.
+ * Pixels whose primary ray is not finite (or outside Embree's range) get the background and are
+ * counted. The background is clamped to [0, 1] (NaN: 0). An image of more than
+ * kMaxReferencePixels pixels, or one that cannot be allocated, is not rendered: Render returns
+ * an empty image whose Error says why.
  */
 #ifndef vtkShadingReference_h
 #define vtkShadingReference_h
@@ -36,6 +39,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace vtkShadingCore
@@ -50,6 +54,9 @@ struct ReferenceCamera
   double ViewAngle = 30.0;
 };
 
+/// The largest image Render draws: 8192 x 8192 pixels (about 1.3 GB with its id buffers).
+constexpr long long kMaxReferencePixels = 8192LL * 8192LL;
+
 /// An image with its origin at the bottom-left pixel, as VTK's.
 struct ReferenceImage
 {
@@ -62,6 +69,7 @@ struct ReferenceImage
   long long Rays = 0;            ///< primary rays traced
   long long ShadowRays = 0;      ///< occlusion rays towards lights
   long long AORays = 0;          ///< occlusion rays of ambient occlusion
+  std::string Error;             ///< why nothing was rendered (empty when it was)
 
   const float* Pixel(int i, int j) const
   {
@@ -79,7 +87,8 @@ public:
   /// Builds the ray service's scene (call again when geometry changes); false when it cannot.
   bool SetScene(const ReferenceScene& scene) { return this->Rays.SetScene(scene); }
 
-  /// Renders the scene as the GPU would at this frequency.
+  /// Renders the scene as the GPU would at this frequency (an empty image with its Error set
+  /// when the size is over kMaxReferencePixels or the image cannot be allocated).
   ReferenceImage Render(
     const ReferenceCamera& camera, int width, int height, ShadingFrequency frequency) const;
 
@@ -93,6 +102,7 @@ public:
   int GetNumberOfBVHBuilds() const { return this->Rays.GetNumberOfBVHBuilds(); }
 
 private:
+  void Trace(const ReferenceCamera& camera, ShadingFrequency frequency, ReferenceImage& img) const;
   RayService Rays;
 };
 

@@ -108,12 +108,22 @@ bool vtkShadingReferenceRenderer::Render(
   const vtkShadingCore::ReferenceImage img = renderer.Render(
     rc, width, height, static_cast<vtkShadingCore::ShadingFrequency>(this->Frequency));
 
+  if (!img.Error.empty())
+  {
+    vtkErrorMacro(<< "Cannot render: " << img.Error << ".");
+    return false;
+  }
   this->NumberOfPrimaryRays = img.Rays;
   this->NumberOfShadowRays = img.ShadowRays;
   this->NumberOfAmbientOcclusionRays = img.AORays;
   image->SetDimensions(width, height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   unsigned char* px = static_cast<unsigned char*>(image->GetScalarPointer());
+  if (!px)
+  {
+    vtkErrorMacro(<< "Cannot allocate the " << width << " x " << height << " output image.");
+    return false;
+  }
   const size_t n = static_cast<size_t>(width) * height;
   for (size_t i = 0; i < 3 * n; ++i)
   {

@@ -49,6 +49,20 @@ foreach (_test IN LISTS _vtkshading_unit_tests)
   set_tests_properties(${_test} PROPERTIES LABELS "unit")
 endforeach ()
 
+# Tests of the VTK classes that also call the core directly (fault injection, threads).
+foreach (_entry IN ITEMS "TestShadingFaults:unit" "TestShadingThreads:unit;threads")
+  string(REPLACE ":" ";" _parts "${_entry}")
+  list(GET _parts 0 _test)
+  list(SUBLIST _parts 1 -1 _labels)
+  add_executable(${_test} Cxx/${_test}.cxx)
+  target_link_libraries(${_test} PRIVATE vtkShading::Shading vtkShadingRenderingCore
+    vtkshading_testcommon GTest::gtest_main VTK::FiltersSources VTK::RenderingCore)
+  target_compile_options(${_test} PRIVATE -ffp-contract=off)
+  vtk_module_autoinit(TARGETS ${_test} MODULES VTK::RenderingOpenGL2)
+  add_test(NAME ${_test} COMMAND ${_test})
+  set_tests_properties(${_test} PROPERTIES LABELS "${_labels}")
+endforeach ()
+
 if (VTKSHADING_WRAP_PYTHON)
   # Plain /usr/bin/python3 with the build tree's package on PYTHONPATH (see the README).
   add_test(NAME TestPythonWrapping

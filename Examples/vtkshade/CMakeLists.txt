@@ -3,12 +3,19 @@
 vtkshading_find_vtk_components(RenderingOpenGL2 RenderingCore InteractionStyle
   FiltersCore FiltersGeometry IOGeometry IOLegacy IOPLY IOXML IOImage)
 
-add_executable(vtkshade vtkshade.cxx vtkshadeArguments.cxx vtkshadeErrors.cxx
-  vtkshadeIrradiance.cxx vtkshadeLoad.cxx vtkshadeOFF.cxx vtkshadeOutput.cxx vtkshadeScene.cxx)
-target_link_libraries(vtkshade PRIVATE vtkShading::Shading vtkshading_examples_common
+# Everything but main() is a static library, so that the fuzz harnesses (Testing/Fuzz/Readers)
+# call the same code.
+add_library(vtkshade_steps STATIC vtkshadeArguments.cxx vtkshadeErrors.cxx
+  vtkshadeIrradiance.cxx vtkshadeLoad.cxx vtkshadeOFF.cxx vtkshadeOutput.cxx vtkshadeScene.cxx
+  vtkshadeValidate.cxx)
+target_include_directories(vtkshade_steps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vtkshade_steps PUBLIC vtkShading::Shading vtkshading_examples_common
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle VTK::FiltersCore
   VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage)
-vtk_module_autoinit(TARGETS vtkshade MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_executable(vtkshade vtkshade.cxx)
+target_link_libraries(vtkshade PRIVATE vtkshade_steps)
+vtk_module_autoinit(TARGETS vtkshade_steps vtkshade
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS vtkshade RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if (NOT VTKSHADING_BUILD_TESTING)
@@ -111,6 +118,14 @@ foreach (_file IN ITEMS tet.obj tet.stl tet.vtk tetgrid.vtk tet.vtp tet.gltf)
     ARGS "${_dir}/${_file}" -o "${_dir}/${_file}.png" --size 200x200 --camera 30,20,1)
 endforeach ()
 
+# Upper-case extensions reach the reader (vtkGLTFReader compares ".glb" case by case).
+vtkshade_ok(Format.UpperGLTF tet_upper.png 200x200
+  ARGS "${_dir}/tet_upper.GLTF" -o "${_dir}/tet_upper.png" --size 200x200 --camera 30,20,1)
+# Denormal and underflowing numbers are finite numbers.
+vtkshade_ok(Denormal bunny_denormal.png 64x48
+  ARGS "${_bunny}" -o "${_dir}/bunny_denormal.png" --size 64x48 --cpu
+  --ambient 4.9e-324,1e-310,1e-400)
+
 # OFF (vtkshadeOFF): quads and triangles with comments, COFF with colours, ModelNet's header.
 foreach (_file IN ITEMS house.off house_colour.off house_modelnet.OFF)
   vtkshade_ok(OFF.${_file} ${_file}.png 200x200 STDOUT "mesh: 9 points, 14 triangles"
@@ -176,6 +191,17 @@ vtkshade_fail(GarbageOBJ STDERR "garbage.obj" ARGS "${_dir}/garbage.obj" -o "${_
 vtkshade_fail(GarbageVTP STDERR "garbage.vtp" ARGS "${_dir}/garbage.vtp" -o "${_dir}/x.png")
 vtkshade_fail(GarbageVTK STDERR "garbage.vtk" ARGS "${_dir}/garbage.vtk" -o "${_dir}/x.png")
 vtkshade_fail(GarbageGLTF STDERR "garbage.gltf" ARGS "${_dir}/garbage.gltf" -o "${_dir}/x.png")
+# Issue 16: data sets that a reader returns with inconsistent counts or ids out of range are
+# rejected before any VTK filter touches them; control bytes in a file name are escaped.
+vtkshade_fail(BadPolygonCount STDERR "badcount.vtk': the polygon cell array is inconsistent"
+  ARGS "${_dir}/badcount.vtk" -o "${_dir}/x.png")
+vtkshade_fail(BadPolygonIds STDERR "badids.vtk': polygon 1 has the point id 999999"
+  ARGS "${_dir}/badids.vtk" -o "${_dir}/x.png")
+vtkshade_fail(BadGridIds STDERR "badgrid.vtk': cell 0 has the point id 7"
+  ARGS "${_dir}/badgrid.vtk" -o "${_dir}/x.png")
+string(ASCII 27 _esc)
+vtkshade_fail(ControlBytes STDERR "ctl\\\\x1bname.vtk"
+  ARGS "${_dir}/ctl${_esc}name.vtk" -o "${_dir}/x.png")
 vtkshade_fail(UnknownExtension STDERR "unsupported file type '.xyz'"
   ARGS "${_dir}/mesh.xyz" -o "${_dir}/x.png")
 vtkshade_fail(Directory STDERR "directory" ARGS "${_dir}" -o "${_dir}/x.png")

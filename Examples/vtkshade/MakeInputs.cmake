@@ -46,7 +46,24 @@ file(WRITE "${DIR}/tet.gltf" "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,"
   "\"min\":[0,0,0],\"max\":[1,1,1]},"
   "{\"bufferView\":1,\"componentType\":5123,\"count\":12,\"type\":\"SCALAR\"}]}\n")
 
+# The same glTF with an upper-case extension (matched case-insensitively all the way to the reader).
+file(READ "${DIR}/tet.gltf" _gltf)
+file(WRITE "${DIR}/tet_upper.GLTF" "${_gltf}")
+
 # Bad inputs.
+# Issue 16: a legacy file whose polygon count and sizes disagree with its ids (the reader accepts
+# it; the ids were triangulated unchecked and crashed vtkshade), one whose ids are out of range,
+# and a grid whose cell types are fewer than its cells.
+file(WRITE "${DIR}/badcount.vtk" "# vtk DataFile Version 3.0\nbad count\nASCII\nDATASET POLYDATA\n"
+  "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE "${DIR}/badids.vtk" "# vtk DataFile Version 3.0\nbad ids\nASCII\nDATASET POLYDATA\n"
+  "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 2 1\n3 0 1 999999\n")
+file(WRITE "${DIR}/badgrid.vtk" "# vtk DataFile Version 3.0\nbad grid\nASCII\n"
+  "DATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 7\n"
+  "CELL_TYPES 1\n10\n")
+# A file name with a control byte (ESC) in it: the error line shows it escaped.
+string(ASCII 27 _esc)
+file(WRITE "${DIR}/ctl${_esc}name.vtk" "not a legacy VTK file\n")
 file(WRITE "${DIR}/garbage.ply" "this is not a PLY file\n%%% just some garbage\n")
 # A valid header followed by a body that is not numbers.
 file(WRITE "${DIR}/corrupt.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"

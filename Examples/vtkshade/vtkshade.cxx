@@ -71,9 +71,7 @@ int main(int argc, char* argv[])
   }
   catch (const vtkshade::Failure& f)
   {
-    std::string message = f.Message;
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    std::cerr << "vtkshade: " << message << std::endl;
+    std::cerr << "vtkshade: " << vtkshade::EscapeControl(f.Message) << std::endl;
     rc = f.Code;
   }
   vtkOutputWindow::SetInstance(nullptr);

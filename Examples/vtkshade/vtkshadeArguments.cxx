@@ -59,7 +59,9 @@ double ParseNumber(const std::string& text, const std::string& option)
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v) ||
+  // ERANGE is set for an underflow too (a denormal, or a number that rounds to 0): that is a
+  // finite number and accepted; an overflow gives +-HUGE_VAL and is rejected as not finite.
+  if (text.empty() || end == begin || *end != '\0' || !std::isfinite(v) ||
     std::isspace(static_cast<unsigned char>(text[0])))
   {
     Usage("bad number '" + text + "' in " + option);

@@ -21,6 +21,26 @@ void Fail(const std::string& message)
   throw Failure{ message, 1 };
 }
 
+std::string EscapeControl(const std::string& text)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text)
+  {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7f || c == '\\')
+    {
+      out += c == '\\' ? std::string("\\\\") : std::string("\\x") + hex[b >> 4] + hex[b & 15];
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out;
+}
+
 vtkStandardNewMacro(CapturingOutputWindow);
 
 std::string CapturingOutputWindow::Condense(const std::string& text)

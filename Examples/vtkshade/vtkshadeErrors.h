@@ -29,6 +29,10 @@ struct Failure
 /// Throws a Failure for a bad input or a failed step (exit status 1).
 [[noreturn]] void Fail(const std::string& message);
 
+/// text with its control bytes (below 0x20, and 0x7f) written as \xNN and its backslashes
+/// doubled: an error line that quotes a file name or a reader's message stays one printable line.
+std::string EscapeControl(const std::string& text);
+
 /// Collects VTK's errors and warnings instead of printing them, so that a failure is reported as
 /// one line.
 class CapturingOutputWindow : public vtkOutputWindow

@@ -4,6 +4,7 @@
 
 #include "vtkshadeErrors.h"
 #include "vtkshadeOFF.h"
+#include "vtkshadeValidate.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCompositeDataGeometryFilter.h"
@@ -22,6 +23,7 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -31,6 +33,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <limits>
@@ -104,6 +107,80 @@ vtkSmartPointer<vtkDataObject> Read(const std::string& path, CapturingOutputWind
   return r->GetOutputDataObject(0);
 }
 
+// A readable name for path whose extension is in lower case, for readers that compare it case
+// by case (vtkGLTFReader: ".glb" and ".gltf"): a temporary folder with a link to path under its
+// name with the extension lowered, and links to the files beside it (a glTF's buffers and
+// images are relative to it). Removed by the destructor; Name() is path itself when no link is
+// needed or it cannot be made.
+class LowerCaseExtension
+{
+public:
+  LowerCaseExtension(const std::string& path, const std::string& ext)
+    : Path(path)
+  {
+    const auto dot = path.find_last_of('.');
+    if (ext.empty() || path.compare(dot, std::string::npos, ext) == 0)
+    {
+      return; // already lower case
+    }
+    char tmpl[] = "/tmp/vtkshade-XXXXXX";
+    char* absolute = realpath(path.c_str(), nullptr);
+    if (!absolute || !mkdtemp(tmpl))
+    {
+      std::free(absolute);
+      return;
+    }
+    this->Folder = tmpl;
+    const std::string target(absolute);
+    std::free(absolute);
+    const auto slash = target.find_last_of('/');
+    const std::string dir = target.substr(0, slash);
+    const std::string base = target.substr(slash + 1);
+    const std::string link = base.substr(0, base.find_last_of('.')) + ext;
+    this->Add(target, link);
+    if (DIR* d = opendir(dir.c_str()))
+    {
+      while (const dirent* e = readdir(d))
+      {
+        const std::string name = e->d_name;
+        if (name != "." && name != ".." && name != link && name != base)
+        {
+          this->Add(dir + "/" + name, name);
+        }
+      }
+      closedir(d);
+    }
+    this->Path = this->Folder + "/" + link;
+  }
+  ~LowerCaseExtension()
+  {
+    for (const std::string& link : this->Links)
+    {
+      unlink(link.c_str());
+    }
+    if (!this->Folder.empty())
+    {
+      rmdir(this->Folder.c_str());
+    }
+  }
+  LowerCaseExtension(const LowerCaseExtension&) = delete;
+  LowerCaseExtension& operator=(const LowerCaseExtension&) = delete;
+  const std::string& Name() const { return this->Path; }
+
+private:
+  void Add(const std::string& target, const std::string& name)
+  {
+    const std::string link = this->Folder + "/" + name;
+    if (symlink(target.c_str(), link.c_str()) == 0)
+    {
+      this->Links.push_back(link);
+    }
+  }
+  std::string Path;
+  std::string Folder;
+  std::vector<std::string> Links;
+};
+
 // Reads path with the reader its extension ext names.
 vtkSmartPointer<vtkDataObject> ReadData(
   const std::string& path, const std::string& ext, CapturingOutputWindow* log)
@@ -148,7 +225,8 @@ vtkSmartPointer<vtkDataObject> ReadData(
   }
   else if (ext == ".gltf" || ext == ".glb")
   {
-    data = Read<vtkGLTFReader>(path, log, what);
+    const LowerCaseExtension name(path, ext);
+    data = Read<vtkGLTFReader>(name.Name(), log, what);
   }
   else
   {
@@ -162,14 +240,12 @@ vtkSmartPointer<vtkDataObject> ReadData(
   return data;
 }
 
-// Reads a mesh file as poly data (surfaces of volumetric data sets, composite data combined).
-vtkSmartPointer<vtkPolyData> Load(const std::string& path, CapturingOutputWindow* log)
-{
-  CheckFile(path);
-  const std::string ext = Extension(path);
-  const std::string what = "cannot read '" + path + "'";
-  vtkSmartPointer<vtkDataObject> data = ReadData(path, ext, log);
+} // namespace
 
+vtkSmartPointer<vtkPolyData> SurfaceOf(
+  vtkDataObject* data, const std::string& what, CapturingOutputWindow* log)
+{
+  ValidateDataSet(data, what);
   vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(data);
   if (!poly)
   {
@@ -187,14 +263,27 @@ vtkSmartPointer<vtkPolyData> Load(const std::string& path, CapturingOutputWindow
       Fail(what + ": a " + data->GetClassName() + " is not a mesh");
     }
     surface->SetInputDataObject(0, data);
-    UpdateOrFail(surface, log, "cannot extract the surface of '" + path + "'");
+    UpdateOrFail(surface, log, what + ": cannot extract its surface");
     poly = vtkPolyData::SafeDownCast(surface->GetOutputDataObject(0));
   }
   if (!poly || poly->GetNumberOfPoints() == 0)
   {
-    Fail(what + ": no points (empty or not a valid " + ext + " file)");
+    Fail(what + ": no points (empty or not a valid mesh file)");
   }
+  ValidateDataSet(poly, what);
   return poly;
+}
+
+namespace
+{
+
+// Reads a mesh file as poly data (surfaces of volumetric data sets, composite data combined).
+vtkSmartPointer<vtkPolyData> Load(const std::string& path, CapturingOutputWindow* log)
+{
+  CheckFile(path);
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkDataObject> data = ReadData(path, ext, log);
+  return SurfaceOf(data, "cannot read '" + path + "'", log);
 }
 
 // The child of LoadIsolated: Load()s path and writes "D" and the poly data (binary legacy
@@ -209,13 +298,7 @@ vtkSmartPointer<vtkPolyData> Load(const std::string& path, CapturingOutputWindow
   std::string payload;
   try
   {
-    vtkSmartPointer<vtkPolyData> poly = Load(path, log);
-    vtkNew<vtkPolyDataWriter> writer;
-    writer->SetInputData(poly);
-    writer->SetFileTypeToBinary();
-    writer->WriteToOutputStringOn();
-    writer->Write();
-    payload = "D" + writer->GetOutputStdString();
+    payload = "D" + ToPayload(Load(path, log));
   }
   catch (const Failure& f)
   {
@@ -306,23 +389,44 @@ vtkSmartPointer<vtkPolyData> LoadIsolated(const std::string& path, CapturingOutp
   {
     Fail(data.substr(1));
   }
-  if (data.size() - 1 > static_cast<size_t>(std::numeric_limits<int>::max()))
-  {
-    Fail("cannot read '" + path + "': the mesh is too large to pass between processes");
-  }
-  vtkNew<vtkPolyDataReader> reader;
-  reader->ReadFromInputStringOn();
-  reader->SetBinaryInputString(data.data() + 1, static_cast<int>(data.size() - 1));
-  UpdateOrFail(reader, log, "cannot read '" + path + "'");
-  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
-  return poly;
+  return FromPayload(data.substr(1), "cannot read '" + path + "'", log);
 }
 
 } // namespace
 
-vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, CapturingOutputWindow* log)
+std::string ToPayload(vtkPolyData* poly)
 {
-  vtkSmartPointer<vtkPolyData> input = LoadIsolated(path, log);
+  vtkNew<vtkPolyDataWriter> writer;
+  writer->SetInputData(poly);
+  writer->SetFileTypeToBinary();
+  writer->WriteToOutputStringOn();
+  writer->Write();
+  return writer->GetOutputStdString();
+}
+
+vtkSmartPointer<vtkPolyData> FromPayload(
+  const std::string& payload, const std::string& what, CapturingOutputWindow* log)
+{
+  if (payload.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+  {
+    Fail(what + ": the mesh is too large to pass between processes");
+  }
+  vtkNew<vtkPolyDataReader> reader;
+  reader->ReadFromInputStringOn();
+  reader->SetBinaryInputString(payload.data(), static_cast<int>(payload.size()));
+  UpdateOrFail(reader, log, what);
+  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
+  if (!poly)
+  {
+    Fail(what + ": the reader produced no data");
+  }
+  ValidateDataSet(poly, what);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> Triangulated(
+  vtkPolyData* input, const std::string& path, CapturingOutputWindow* log)
+{
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(input);
   triangles->PassVertsOff();
@@ -335,6 +439,11 @@ vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, CapturingOutpu
       " points, " + std::to_string(input->GetNumberOfCells()) + " cells, none of them faces)");
   }
   return surface;
+}
+
+vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, CapturingOutputWindow* log)
+{
+  return Triangulated(LoadIsolated(path, log), path, log);
 }
 
 } // namespace vtkshade

@@ -8,6 +8,7 @@
 
 #include <string>
 
+class vtkDataObject;
 class vtkPolyData;
 
 namespace vtkshade
@@ -19,6 +20,23 @@ class CapturingOutputWindow;
 /// aborts or crashes on a corrupt file becomes one error line. Throws Fail() for a missing,
 /// unreadable, unsupported or empty file, and for one without polygons.
 vtkSmartPointer<vtkPolyData> LoadSurface(const std::string& path, CapturingOutputWindow* log);
+
+///@{
+/// The steps of LoadSurface, for its fuzz harness (Testing/Fuzz/Readers):
+/// - SurfaceOf: what a reader returned, validated (vtkshadeValidate.h), as poly data (the surface
+///   of a volumetric data set, composite data combined), validated again; `what` starts the
+///   error line ("cannot read 'file'");
+/// - ToPayload / FromPayload: the poly data as the child sends it to the parent (binary legacy
+///   format) and back, validated;
+/// - Triangulated: the triangles LoadSurface returns (Fail() when there are none).
+vtkSmartPointer<vtkPolyData> SurfaceOf(
+  vtkDataObject* data, const std::string& what, CapturingOutputWindow* log);
+std::string ToPayload(vtkPolyData* poly);
+vtkSmartPointer<vtkPolyData> FromPayload(
+  const std::string& payload, const std::string& what, CapturingOutputWindow* log);
+vtkSmartPointer<vtkPolyData> Triangulated(
+  vtkPolyData* input, const std::string& path, CapturingOutputWindow* log);
+///@}
 
 } // namespace vtkshade
 

@@ -42,6 +42,11 @@ function (vtkshading_add_fuzzer)
   endif ()
 endfunction ()
 
+# The harnesses' shared helpers: vtkShadingFuzzInput.h (bytes -> values, the promise checks) and
+# vtkShadingFuzzPolyData.h (bytes -> poly data).
+add_library(vtkshading_fuzz_input INTERFACE)
+target_include_directories(vtkshading_fuzz_input INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+
 set(_vtkshading_fuzz_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 file(GLOB _vtkshading_fuzz_folders LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/*")
