@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -376,7 +377,9 @@ struct Evaluate
       }
       this->Out.Visibility->SetTypedComponent(i, static_cast<int>(k), v);
     }
-    this->Out.Irradiance->SetValue(i, static_cast<float>(irradiance));
+    // Saturated at the largest float rather than overflowing the float array to infinity.
+    this->Out.Irradiance->SetValue(
+      i, static_cast<float>(std::min<double>(irradiance, std::numeric_limits<float>::max())));
     if (this->AO)
     {
       this->Out.AO->SetValue(i, sp ? vis[this->Rays.GetVisibilityStride() - 1] : 0.0f);
@@ -530,7 +533,9 @@ std::vector<FilterLight> vtkLightVisibility::Internals::ReadLights(
   while (vtkLight* light = this->Lights->GetNextLight(it))
   {
     FilterLight fl;
-    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0;
+    // A non-finite intensity is off (RequestData reports it).
+    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0 &&
+      std::isfinite(light->GetIntensity());
     if (fl.On)
     {
       const double* p = light->GetTransformedPosition();
@@ -635,6 +640,16 @@ int vtkLightVisibility::RequestData(
     return 1;
   }
   Internals& in = *this->Internal;
+  vtkCollectionSimpleIterator lit;
+  in.Lights->InitTraversal(lit);
+  while (vtkLight* light = in.Lights->GetNextLight(lit))
+  {
+    if (!std::isfinite(light->GetIntensity()))
+    {
+      vtkErrorMacro(<< "A light's intensity is " << light->GetIntensity()
+                    << ": it is ignored (its component is 0).");
+    }
+  }
   vtkShadingCore::ReferenceScene lighting;
   const std::vector<FilterLight> lights = in.ReadLights(lighting.Lights);
   if (lights.empty() && this->AmbientOcclusionSamples == 0)

@@ -54,8 +54,10 @@ file(WRITE "${DIR}/tet_upper.GLTF" "${_gltf}")
 # Issue 16: a legacy file whose polygon count and sizes disagree with its ids (the reader accepts
 # it; the ids were triangulated unchecked and crashed vtkshade), one whose ids are out of range,
 # and a grid whose cell types are fewer than its cells.
+# (badcount: the second polygon claims 7 ids where the file has 3 left, so the reader takes ids
+# from past its buffer.)
 file(WRITE "${DIR}/badcount.vtk" "# vtk DataFile Version 3.0\nbad count\nASCII\nDATASET POLYDATA\n"
-  "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 16\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 2 1\n7 0 1 3\n")
 file(WRITE "${DIR}/badids.vtk" "# vtk DataFile Version 3.0\nbad ids\nASCII\nDATASET POLYDATA\n"
   "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 2 8\n3 0 2 1\n3 0 1 999999\n")
 file(WRITE "${DIR}/badgrid.vtk" "# vtk DataFile Version 3.0\nbad grid\nASCII\n"

@@ -33,8 +33,10 @@ std::string IdProblem(const char* what, vtkIdType cell, vtkIdType id, vtkIdType 
     std::to_string(id) + ", out of range [0, " + std::to_string(points) + ")";
 }
 
-// A cell array's offsets and every id of its cells.
-std::string CellArrayProblem(vtkCellArray* cells, const char* what, vtkIdType points)
+// A cell array's offsets, every id of its cells, and (minPoints > 0) each cell's size: VTK's
+// filters index a polygon's or a strip's first points unchecked.
+std::string CellArrayProblem(
+  vtkCellArray* cells, const char* what, vtkIdType points, vtkIdType minPoints = 0)
 {
   if (!cells)
   {
@@ -49,12 +51,93 @@ std::string CellArrayProblem(vtkCellArray* cells, const char* what, vtkIdType po
   for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
   {
     cells->GetCellAtId(c, npts, ids);
+    if (npts < minPoints)
+    {
+      return std::string(what) + " " + std::to_string(c) + " has " + std::to_string(npts) +
+        " points (at least " + std::to_string(minPoints) + " needed)";
+    }
     for (vtkIdType k = 0; k < npts; ++k)
     {
       if (ids[k] < 0 || ids[k] >= points)
       {
         return IdProblem(what, c, ids[k], points);
       }
+    }
+  }
+  return "";
+}
+
+// Why a cell of `type` cannot have `npts` points (empty when it can): the fixed point counts of
+// VTK's linear and quadratic cells, the minimum of its variable-size ones; a type outside them
+// is refused (vtkGeometryFilter walks each cell's faces by its type, unchecked).
+std::string CellTypeProblem(int type, vtkIdType npts)
+{
+  struct Rule
+  {
+    int Type;
+    vtkIdType Points; // exact, or the minimum when Variable
+    bool Variable;
+  };
+  static const Rule rules[] = { { VTK_EMPTY_CELL, 0, false }, { VTK_VERTEX, 1, false },
+    { VTK_POLY_VERTEX, 1, true }, { VTK_LINE, 2, false }, { VTK_POLY_LINE, 2, true },
+    { VTK_TRIANGLE, 3, false }, { VTK_TRIANGLE_STRIP, 3, true }, { VTK_POLYGON, 3, true },
+    { VTK_PIXEL, 4, false }, { VTK_QUAD, 4, false }, { VTK_TETRA, 4, false },
+    { VTK_VOXEL, 8, false }, { VTK_HEXAHEDRON, 8, false }, { VTK_WEDGE, 6, false },
+    { VTK_PYRAMID, 5, false }, { VTK_PENTAGONAL_PRISM, 10, false },
+    { VTK_HEXAGONAL_PRISM, 12, false }, { VTK_QUADRATIC_EDGE, 3, false },
+    { VTK_QUADRATIC_TRIANGLE, 6, false }, { VTK_QUADRATIC_QUAD, 8, false },
+    { VTK_QUADRATIC_POLYGON, 6, true }, { VTK_QUADRATIC_TETRA, 10, false },
+    { VTK_QUADRATIC_HEXAHEDRON, 20, false }, { VTK_QUADRATIC_WEDGE, 15, false },
+    { VTK_QUADRATIC_PYRAMID, 13, false }, { VTK_BIQUADRATIC_QUAD, 9, false },
+    { VTK_TRIQUADRATIC_HEXAHEDRON, 27, false }, { VTK_QUADRATIC_LINEAR_QUAD, 6, false },
+    { VTK_QUADRATIC_LINEAR_WEDGE, 12, false }, { VTK_BIQUADRATIC_QUADRATIC_WEDGE, 18, false },
+    { VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, 24, false },
+    { VTK_BIQUADRATIC_TRIANGLE, 7, false }, { VTK_CUBIC_LINE, 4, false },
+    { VTK_POLYHEDRON, 4, true } };
+  for (const Rule& r : rules)
+  {
+    if (r.Type == type)
+    {
+      if (r.Variable ? npts >= r.Points : npts == r.Points)
+      {
+        return "";
+      }
+      return std::string("has ") + std::to_string(npts) + " points where its type (" +
+        std::to_string(type) + ") needs " + (r.Variable ? "at least " : "") +
+        std::to_string(r.Points);
+    }
+  }
+  return "has the unsupported cell type " + std::to_string(type);
+}
+
+std::string CellTypesProblem(vtkUnstructuredGrid* ug)
+{
+  vtkCellArray* cells = ug->GetCells();
+  vtkUnsignedCharArray* types = ug->GetCellTypesArray();
+  const vtkIdType ncells = cells ? cells->GetNumberOfCells() : 0;
+  if (ncells == 0)
+  {
+    return "";
+  }
+  if (!types || types->GetNumberOfValues() != ncells)
+  {
+    return std::to_string(types ? types->GetNumberOfValues() : 0) + " cell types for " +
+      std::to_string(ncells) + " cells";
+  }
+  vtkIdTypeArray* locations = ug->GetFaceLocations();
+  for (vtkIdType c = 0; c < ncells; ++c)
+  {
+    const int type = types->GetValue(c);
+    std::string p = CellTypeProblem(type, cells->GetCellSize(c));
+    if (p.empty() && type == VTK_POLYHEDRON &&
+      (!ug->GetFaces() || !locations || c >= locations->GetNumberOfValues() ||
+        locations->GetValue(c) < 0))
+    {
+      p = "is a polyhedron without faces";
+    }
+    if (!p.empty())
+    {
+      return "cell " + std::to_string(c) + " " + p;
     }
   }
   return "";
@@ -108,9 +191,10 @@ std::string GridProblem(vtkDataSet* ds)
   {
     const vtkIdType n = pd->GetNumberOfPoints();
     for (std::string p :
-      { CellArrayProblem(pd->GetVerts(), "vertex", n), CellArrayProblem(pd->GetLines(), "line", n),
-        CellArrayProblem(pd->GetPolys(), "polygon", n),
-        CellArrayProblem(pd->GetStrips(), "strip", n) })
+      { CellArrayProblem(pd->GetVerts(), "vertex", n, 1),
+        CellArrayProblem(pd->GetLines(), "line", n, 2),
+        CellArrayProblem(pd->GetPolys(), "polygon", n, 3),
+        CellArrayProblem(pd->GetStrips(), "strip", n, 3) })
     {
       if (!p.empty())
       {
@@ -126,14 +210,8 @@ std::string GridProblem(vtkDataSet* ds)
     {
       return p;
     }
-    vtkUnsignedCharArray* types = ug->GetCellTypesArray();
-    const vtkIdType ncells = cells ? cells->GetNumberOfCells() : 0;
-    if (ncells > 0 && (!types || types->GetNumberOfValues() != ncells))
-    {
-      return std::to_string(types ? types->GetNumberOfValues() : 0) + " cell types for " +
-        std::to_string(ncells) + " cells";
-    }
-    return FacesProblem(ug);
+    const std::string t = CellTypesProblem(ug);
+    return t.empty() ? FacesProblem(ug) : t;
   }
   else if (auto* sg = vtkStructuredGrid::SafeDownCast(ds))
   {

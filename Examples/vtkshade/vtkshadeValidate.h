@@ -16,8 +16,10 @@ namespace vtkshade
 /**
  * Why `data` cannot be used safely (an empty string when it can):
  * - cell arrays consistent (offsets start at 0, never decrease, end at the connectivity's size);
- * - every point id of every cell in [0, number of points);
- * - an unstructured grid has one cell type per cell, and its polyhedron face streams stay in
+ * - every point id of every cell in [0, number of points); poly data cells of at least 1
+ *   (vertex), 2 (line) or 3 (polygon, strip) points;
+ * - an unstructured grid has one cell type per cell, each a type VTK's linear or quadratic
+ *   cells name with the number of points that type has, and its polyhedron face streams stay in
  *   their array with ids in range;
  * - a structured or rectilinear grid has the points (coordinates) its dimensions say;
  * - every point (cell) attribute array has at least one tuple per point (cell).
