@@ -199,6 +199,10 @@ vtkshade_fail(BadPolygonIds STDERR "badids.vtk': polygon 1 has the point id 9999
   ARGS "${_dir}/badids.vtk" -o "${_dir}/x.png")
 vtkshade_fail(BadGridIds STDERR "badgrid.vtk': cell 0 has the point id 7"
   ARGS "${_dir}/badgrid.vtk" -o "${_dir}/x.png")
+vtkshade_fail(ShortCell STDERR "shortcell.vtk': cell 0 has 2 points where its type \\(10\\) needs 4"
+  ARGS "${_dir}/shortcell.vtk" -o "${_dir}/x.png")
+vtkshade_fail(ShortStrip STDERR "shortstrip.vtk': strip 0 has 1 points \\(at least 3 needed\\)"
+  ARGS "${_dir}/shortstrip.vtk" -o "${_dir}/x.png")
 string(ASCII 27 _esc)
 vtkshade_fail(ControlBytes STDERR "ctl\\\\x1bname.vtk"
   ARGS "${_dir}/ctl${_esc}name.vtk" -o "${_dir}/x.png")

@@ -63,6 +63,14 @@ file(WRITE "${DIR}/badids.vtk" "# vtk DataFile Version 3.0\nbad ids\nASCII\nDATA
 file(WRITE "${DIR}/badgrid.vtk" "# vtk DataFile Version 3.0\nbad grid\nASCII\n"
   "DATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 7\n"
   "CELL_TYPES 1\n10\n")
+# Found by fuzz-replay-readers: a cell with fewer points than its type has (a "tetra" of 2
+# points crashed vtkGeometryFilter) and a strip of 1 point (crashed vtkTriangleFilter).
+file(WRITE "${DIR}/shortcell.vtk" "# vtk DataFile Version 3.0\nshort cell\nASCII\n"
+  "DATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 3\n2 0 1\n"
+  "CELL_TYPES 1\n10\n")
+file(WRITE "${DIR}/shortstrip.vtk" "# vtk DataFile Version 3.0\nshort strip\nASCII\n"
+  "DATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 1 4\n3 0 1 2\n"
+  "TRIANGLE_STRIPS 1 2\n1 3\n")
 # A file name with a control byte (ESC) in it: the error line shows it escaped.
 string(ASCII 27 _esc)
 file(WRITE "${DIR}/ctl${_esc}name.vtk" "not a legacy VTK file\n")

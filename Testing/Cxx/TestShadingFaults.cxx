@@ -11,6 +11,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightVisibility.h"
@@ -24,6 +25,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -362,4 +365,31 @@ TEST(Faults, LightVisibilityRefusesIdsOutOfRange)
     EXPECT_TRUE(catcher->ErrorContains("out of range")) << kind;
     EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << kind;
   }
+}
+
+// Found by fuzz-replay-lightvisibility: an infinite intensity gave NaN irradiance (inf x 0).
+TEST(Faults, LightVisibilityIgnoresNonFiniteIntensities)
+{
+  vtkNew<vtkLightVisibility> filter;
+  filter->SetInputData(Sphere());
+  vtkNew<vtkLight> bad = SunLight();
+  bad->SetIntensity(std::numeric_limits<double>::infinity());
+  filter->AddLight(bad);
+  filter->AddLight(SunLight());
+  vtkNew<vtkShadingTest::MessageCatcher> catcher;
+  catcher->Watch(filter);
+  filter->Update();
+  EXPECT_TRUE(catcher->ErrorContains("intensity is inf: it is ignored"));
+  vtkDataArray* irradiance = filter->GetOutput()->GetPointData()->GetArray("Irradiance");
+  vtkDataArray* visibility = filter->GetOutput()->GetPointData()->GetArray("LightVisibility");
+  ASSERT_NE(irradiance, nullptr);
+  ASSERT_NE(visibility, nullptr);
+  double lit = 0.0;
+  for (vtkIdType i = 0; i < irradiance->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_TRUE(std::isfinite(irradiance->GetTuple1(i)));
+    EXPECT_EQ(visibility->GetComponent(i, 0), 0.0); // the ignored light
+    lit = std::max(lit, irradiance->GetTuple1(i));
+  }
+  EXPECT_GT(lit, 0.0); // the finite light still lights the top
 }
