@@ -2,9 +2,11 @@
 # (run under xvfb-run -a), so its tests carry the "rendering" label too. Each input renders up to
 # three frames: the replay runs 300 random inputs, not the default count. Leak detection is off
 # as for the GPU tests (Mesa and Xlib keep allocations until exit that are not ours).
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 vtkshading_add_fuzzer(NAME pass
   SOURCES FuzzPass.cxx
   LIBRARIES vtkShading::Shading vtkshading_fuzz_input VTK::RenderingOpenGL2 VTK::RenderingCore
+    OpenGL::OpenGL
   REPLAY_ARGS --random 300
   LABELS rendering)
 set(_pass_targets vtkshading-fuzz-replay-pass)

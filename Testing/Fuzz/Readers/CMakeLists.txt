@@ -3,5 +3,6 @@
 if (TARGET vtkshade_steps)
   vtkshading_add_fuzzer(NAME readers
     SOURCES FuzzReaders.cxx
-    LIBRARIES vtkshade_steps vtkshading_fuzz_input)
+    LIBRARIES vtkshade_steps vtkshading_fuzz_input
+    REPLAY_ARGS --random 600) # half the cases fork a reader: fewer than the default count
 endif ()
