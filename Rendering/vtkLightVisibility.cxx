@@ -534,8 +534,8 @@ std::vector<FilterLight> vtkLightVisibility::Internals::ReadLights(
   {
     FilterLight fl;
     // A non-finite intensity is off (RequestData reports it).
-    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0 &&
-      std::isfinite(light->GetIntensity());
+    fl.On =
+      light->GetSwitch() && light->GetIntensity() > 0.0 && std::isfinite(light->GetIntensity());
     if (fl.On)
     {
       const double* p = light->GetTransformedPosition();

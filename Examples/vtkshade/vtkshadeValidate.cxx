@@ -91,9 +91,8 @@ std::string CellTypeProblem(int type, vtkIdType npts)
     { VTK_QUADRATIC_PYRAMID, 13, false }, { VTK_BIQUADRATIC_QUAD, 9, false },
     { VTK_TRIQUADRATIC_HEXAHEDRON, 27, false }, { VTK_QUADRATIC_LINEAR_QUAD, 6, false },
     { VTK_QUADRATIC_LINEAR_WEDGE, 12, false }, { VTK_BIQUADRATIC_QUADRATIC_WEDGE, 18, false },
-    { VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, 24, false },
-    { VTK_BIQUADRATIC_TRIANGLE, 7, false }, { VTK_CUBIC_LINE, 4, false },
-    { VTK_POLYHEDRON, 4, true } };
+    { VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON, 24, false }, { VTK_BIQUADRATIC_TRIANGLE, 7, false },
+    { VTK_CUBIC_LINE, 4, false }, { VTK_POLYHEDRON, 4, true } };
   for (const Rule& r : rules)
   {
     if (r.Type == type)
@@ -190,11 +189,10 @@ std::string GridProblem(vtkDataSet* ds)
   if (auto* pd = vtkPolyData::SafeDownCast(ds))
   {
     const vtkIdType n = pd->GetNumberOfPoints();
-    for (std::string p :
-      { CellArrayProblem(pd->GetVerts(), "vertex", n, 1),
-        CellArrayProblem(pd->GetLines(), "line", n, 2),
-        CellArrayProblem(pd->GetPolys(), "polygon", n, 3),
-        CellArrayProblem(pd->GetStrips(), "strip", n, 3) })
+    for (std::string p : { CellArrayProblem(pd->GetVerts(), "vertex", n, 1),
+           CellArrayProblem(pd->GetLines(), "line", n, 2),
+           CellArrayProblem(pd->GetPolys(), "polygon", n, 3),
+           CellArrayProblem(pd->GetStrips(), "strip", n, 3) })
     {
       if (!p.empty())
       {

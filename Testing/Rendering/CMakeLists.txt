@@ -45,3 +45,17 @@ foreach (_entry IN LISTS _vtkshading_rendering_tests)
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif ()
 endforeach ()
+
+# Fault injection in the pass (vtkShadingTestHooks.h): Embree failures fall back to no shadows.
+add_executable(TestPassFaults TestPassFaults.cxx)
+target_link_libraries(TestPassFaults PRIVATE vtkShading::Shading vtkShadingRenderingCore
+  vtkshading_testcommon GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::FiltersCore)
+target_include_directories(TestPassFaults PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_autoinit(TARGETS TestPassFaults MODULES VTK::RenderingOpenGL2)
+add_test(NAME TestPassFaults COMMAND TestPassFaults)
+set_tests_properties(TestPassFaults PROPERTIES LABELS "rendering" TIMEOUT 300)
+if (VTKSHADING_SANITIZE)
+  set_tests_properties(TestPassFaults PROPERTIES LABELS "rendering;sanitized"
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif ()
