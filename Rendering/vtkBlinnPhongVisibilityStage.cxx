@@ -686,6 +686,9 @@ void vtkBlinnPhongVisibilityStage::ReleaseCache()
 void vtkBlinnPhongVisibilityStage::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->ReleaseCache();
+  // The Embree device and scene go with the GL objects (the next frame rebuilds them).
+  this->Rays.reset();
+  this->Traced.clear();
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(w);

@@ -24,7 +24,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
+#include <string>
 #include <vector>
 
 // The filter runs in stages:
@@ -248,6 +250,42 @@ ShadingPoints AtCells(vtkPolyData* receivers, const vtkShadingCore::RayService& 
 }
 
 // A poly data's points and triangles (no normals: the ray service needs none for occluders).
+// Why pd's cells cannot be used (empty when they can): each cell array consistent (offsets from
+// 0, not decreasing, ending at the connectivity's size) and every id in [0, points).
+std::string CellsProblem(vtkPolyData* pd)
+{
+  const vtkIdType n = pd->GetNumberOfPoints();
+  vtkCellArray* arrays[4] = { pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips() };
+  const char* names[4] = { "vertex", "line", "polygon", "strip" };
+  for (int a = 0; a < 4; ++a)
+  {
+    vtkCellArray* cells = arrays[a];
+    if (!cells)
+    {
+      continue;
+    }
+    if (!cells->IsValid())
+    {
+      return std::string("its ") + names[a] + " cell array is inconsistent (offsets)";
+    }
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+    {
+      cells->GetCellAtId(c, npts, ids);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          return std::string(names[a]) + " cell " + std::to_string(c) + " has the point id " +
+            std::to_string(ids[k]) + ", out of range [0, " + std::to_string(n) + ")";
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
 vtkShadingCore::ReferenceMesh MeshOf(vtkPolyData* pd)
 {
   vtkShadingCore::ReferenceMesh mesh;
@@ -339,7 +377,9 @@ struct Evaluate
       }
       this->Out.Visibility->SetTypedComponent(i, static_cast<int>(k), v);
     }
-    this->Out.Irradiance->SetValue(i, static_cast<float>(irradiance));
+    // Saturated at the largest float rather than overflowing the float array to infinity.
+    this->Out.Irradiance->SetValue(
+      i, static_cast<float>(std::min<double>(irradiance, std::numeric_limits<float>::max())));
     if (this->AO)
     {
       this->Out.AO->SetValue(i, sp ? vis[this->Rays.GetVisibilityStride() - 1] : 0.0f);
@@ -493,7 +533,9 @@ std::vector<FilterLight> vtkLightVisibility::Internals::ReadLights(
   while (vtkLight* light = this->Lights->GetNextLight(it))
   {
     FilterLight fl;
-    fl.On = light->GetSwitch() && light->GetIntensity() > 0.0;
+    // A non-finite intensity is off (RequestData reports it).
+    fl.On =
+      light->GetSwitch() && light->GetIntensity() > 0.0 && std::isfinite(light->GetIntensity());
     if (fl.On)
     {
       const double* p = light->GetTransformedPosition();
@@ -576,6 +618,17 @@ int vtkLightVisibility::RequestData(
   {
     return 0;
   }
+  for (vtkPolyData* in : { receivers, occluders })
+  {
+    const std::string problem = in ? CellsProblem(in) : std::string();
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< "The " << (in == receivers ? "receivers" : "occluders") << ": " << problem
+                    << "; the output is empty.");
+      output->Initialize();
+      return 1;
+    }
+  }
   output->ShallowCopy(receivers);
   if (receivers->GetNumberOfPoints() == 0 || receivers->GetNumberOfCells() == 0)
   {
@@ -587,6 +640,16 @@ int vtkLightVisibility::RequestData(
     return 1;
   }
   Internals& in = *this->Internal;
+  vtkCollectionSimpleIterator lit;
+  in.Lights->InitTraversal(lit);
+  while (vtkLight* light = in.Lights->GetNextLight(lit))
+  {
+    if (!std::isfinite(light->GetIntensity()))
+    {
+      vtkErrorMacro(<< "A light's intensity is " << light->GetIntensity()
+                    << ": it is ignored (its component is 0).");
+    }
+  }
   vtkShadingCore::ReferenceScene lighting;
   const std::vector<FilterLight> lights = in.ReadLights(lighting.Lights);
   if (lights.empty() && this->AmbientOcclusionSamples == 0)
