@@ -4,8 +4,8 @@
 #include "vtkShadingFloat.h"
 #include "vtkShadingPrimaryLayer.h"
 #include "vtkShadingSampling.h"
-#include "vtkShadingTransmission.h"
 #include "vtkShadingTestHooks.h"
+#include "vtkShadingTransmission.h"
 
 #include <embree3/rtcore.h>
 
