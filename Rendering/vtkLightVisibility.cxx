@@ -250,42 +250,6 @@ ShadingPoints AtCells(vtkPolyData* receivers, const vtkShadingCore::RayService& 
 }
 
 // A poly data's points and triangles (no normals: the ray service needs none for occluders).
-// Why pd's cells cannot be used (empty when they can): each cell array consistent (offsets from
-// 0, not decreasing, ending at the connectivity's size) and every id in [0, points).
-std::string CellsProblem(vtkPolyData* pd)
-{
-  const vtkIdType n = pd->GetNumberOfPoints();
-  vtkCellArray* arrays[4] = { pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips() };
-  const char* names[4] = { "vertex", "line", "polygon", "strip" };
-  for (int a = 0; a < 4; ++a)
-  {
-    vtkCellArray* cells = arrays[a];
-    if (!cells)
-    {
-      continue;
-    }
-    if (!cells->IsValid())
-    {
-      return std::string("its ") + names[a] + " cell array is inconsistent (offsets)";
-    }
-    vtkIdType npts;
-    const vtkIdType* ids;
-    for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
-    {
-      cells->GetCellAtId(c, npts, ids);
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= n)
-        {
-          return std::string(names[a]) + " cell " + std::to_string(c) + " has the point id " +
-            std::to_string(ids[k]) + ", out of range [0, " + std::to_string(n) + ")";
-        }
-      }
-    }
-  }
-  return std::string();
-}
-
 vtkShadingCore::ReferenceMesh MeshOf(vtkPolyData* pd)
 {
   vtkShadingCore::ReferenceMesh mesh;
@@ -620,7 +584,7 @@ int vtkLightVisibility::RequestData(
   }
   for (vtkPolyData* in : { receivers, occluders })
   {
-    const std::string problem = in ? CellsProblem(in) : std::string();
+    const std::string problem = in ? vtkShadingScene::CellsProblem(in) : std::string();
     if (!problem.empty())
     {
       vtkErrorMacro(<< "The " << (in == receivers ? "receivers" : "occluders") << ": " << problem

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace vtkShadingScene
 {
@@ -291,6 +292,41 @@ void ReferenceMeshes(
     m->DeepCopy(source.Matrix);
     AddMesh(source.Actor, source.Data, m, source, meshes);
   }
+}
+
+//------------------------------------------------------------------------------
+std::string CellsProblem(vtkPolyData* pd)
+{
+  const vtkIdType n = pd->GetNumberOfPoints();
+  vtkCellArray* arrays[4] = { pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips() };
+  const char* names[4] = { "vertex", "line", "polygon", "strip" };
+  for (int a = 0; a < 4; ++a)
+  {
+    vtkCellArray* cells = arrays[a];
+    if (!cells)
+    {
+      continue;
+    }
+    if (!cells->IsValid())
+    {
+      return std::string("its ") + names[a] + " cell array is inconsistent (offsets)";
+    }
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+    {
+      cells->GetCellAtId(c, npts, ids);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          return std::string(names[a]) + " cell " + std::to_string(c) + " has the point id " +
+            std::to_string(ids[k]) + ", out of range [0, " + std::to_string(n) + ")";
+        }
+      }
+    }
+  }
+  return std::string();
 }
 
 } // namespace vtkShadingScene

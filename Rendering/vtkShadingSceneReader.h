@@ -19,6 +19,7 @@
 #include "vtkType.h"
 
 #include <algorithm> // for std::equal
+#include <string>
 #include <vector>
 
 class vtkActor;
@@ -81,6 +82,13 @@ VTKSHADINGRENDERING_EXPORT SceneLight LightAt(
  */
 VTKSHADINGRENDERING_EXPORT vtkIdType Triangulate(
   vtkPolyData* pd, std::vector<glm::u32vec3>& triangles);
+
+/**
+ * Why `pd`'s cells cannot be used (empty when they can): each cell array must be consistent
+ * (offsets from 0, not decreasing, ending at the connectivity's size) and every id in
+ * [0, number of points).
+ */
+VTKSHADINGRENDERING_EXPORT std::string CellsProblem(vtkPolyData* pd);
 
 /// What the lit props of a renderer ask of the model (the scene plan's inputs).
 struct SceneMaterials
