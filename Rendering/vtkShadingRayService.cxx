@@ -671,6 +671,14 @@ void RayService::TracePrimary(const glm::dvec3* origins, const glm::dvec3* direc
     {
       continue;
     }
+    // Vertices within Embree's range can still overflow its float arithmetic (products of
+    // coordinates near 1e18): a hit without finite barycentrics is no usable hit (counted as
+    // skipped), so no NaN reaches the shading.
+    if (!std::isfinite(rh.hit.u) || !std::isfinite(rh.hit.v) || !std::isfinite(rh.ray.tfar))
+    {
+      ++counts.Skipped;
+      continue;
+    }
     PrimaryHit& h = hits[index[r]];
     h.Mesh = static_cast<int32_t>(rh.hit.geomID);
     h.Triangle = rh.hit.primID;
