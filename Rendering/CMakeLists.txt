@@ -55,6 +55,7 @@ vtk_module_add_module(vtkShading::Rendering
   SOURCES
     vtkShadingSurfaces.cxx
     vtkShadingSceneReader.cxx
+    vtkBlinnPhongCompositeLayout.cxx
     vtkBlinnPhongFaceBuffers.cxx
     vtkShadingSceneExtras.cxx
     vtkBlinnPhongScenePlan.cxx
@@ -62,11 +63,13 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongShaderBuilder.cxx
     vtkBlinnPhongVisibilityCache.cxx
     vtkBlinnPhongVisibilityStage.cxx
+    vtkBlinnPhongVisibilityTexture.cxx
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
     vtkShadingSceneExtras.h
     vtkShadingSettingChecks.h
+    vtkBlinnPhongCompositeLayout.h
     vtkBlinnPhongFaceBuffers.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
@@ -74,6 +77,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongShaderBuilder.h
     vtkBlinnPhongVisibilityCache.h
     vtkBlinnPhongVisibilityStage.h
+    vtkBlinnPhongVisibilityTexture.h
     ${_vtkshading_glsl_headers})
 vtk_module_link(vtkShading::Rendering PRIVATE vtkShadingRenderingCore)
 vtk_module_compile_options(vtkShading::Rendering PRIVATE -ffp-contract=off)

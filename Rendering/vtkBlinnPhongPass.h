@@ -56,9 +56,9 @@
  *   actor, its data (MTime), its matrix, its visibility or its opacity changes; the visibility
  *   values are kept across frames (see SetUseVisibilityCache).
  *   The poly-data blocks of a composite data set (vtkCompositePolyDataMapper2) are traced like
- *   separate actors: they cast and receive shadows and AO at every frequency, except that a
- *   composite of several blocks receives none at Face and Vertex frequency (a warning says so;
- *   its blocks still cast them). SetOccluders() adds surfaces that only occlude.
+ *   separate actors: they cast and receive shadows and AO at every frequency (at Face and
+ *   Vertex each block's values are found in the numbering of the helper that draws it).
+ *   SetOccluders() adds surfaces that only occlude.
  * - translucent occluders transmit: a shadow or AO ray that crosses surfaces of opacities a1,
  *   a2, ... carries prod(1 - ai) of the light (each crossing counts: a closed translucent box
  *   passes (1 - a)^2; opacity 1 blocks), with an Embree occlusion filter on the translucent

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBlinnPhongShaderBuilder.h"
 
+#include "vtkBlinnPhongCompositeLayout.h"
 #include "vtkBlinnPhongFaceBuffers.h"
 #include "vtkBlinnPhongMapperAccess.h"
 
@@ -168,7 +169,7 @@ std::string vtkBlinnPhongShaderBuilder::Config::Key() const
   std::ostringstream k;
   k << static_cast<int>(this->Frequency) << this->Triangles << this->PointNormals
     << this->PointScalars << this->BackfacePower << this->EdgesGS << this->FaceBuffers
-    << this->Variant;
+    << this->Composite << this->Variant;
   return k.str();
 }
 
@@ -208,6 +209,7 @@ bool vtkBlinnPhongShaderBuilder::Accepts(const Sources& s, vtkAbstractMapper* ma
   cfg.PointScalars = vtkBlinnPhongMapperAccess::Components(pdm, "scalarColor") != 0;
   cfg.BackfacePower = actor->GetBackfaceProperty() != nullptr && !cfg.PointScalars;
   cfg.EdgesGS = s.GS.find("edgeEqn") != std::string::npos;
+  cfg.Composite = vtkBlinnPhongCompositeLayout::AsHelper(mapper) != nullptr;
   if (!cfg.Triangles || (!s.GS.empty() && !cfg.EdgesGS))
   {
     cfg.Frequency = ShadingFrequency::Fragment; // points, lines, custom geometry shaders
@@ -609,9 +611,17 @@ void vtkBlinnPhongShaderBuilder::RewriteTriangles(
                              : "specularPowerUniform);\n";
   start += "  vec3 bpD;\n"
            "  vec3 bpS;\n";
-  // One visibility point per triangle (this draw's triangles start at bpVisPrimitiveOffset).
-  start += plan.Rays() ? "  int bpVisPoint = gl_PrimitiveIDIn + bpVisPrimitiveOffset;\n"
-                       : "  int bpVisPoint = 0;\n";
+  // One visibility point per triangle (this draw's triangles start at bpVisPrimitiveOffset; a
+  // composite mapper's helper numbers its blocks' triangles with VTK's PrimitiveIDOffset).
+  if (plan.Rays() && cfg.Composite &&
+    s.GS.find("uniform int PrimitiveIDOffset;") == std::string::npos)
+  {
+    dec += "uniform int PrimitiveIDOffset;\n";
+  }
+  start += !plan.Rays() ? "  int bpVisPoint = 0;\n"
+    : cfg.Composite
+    ? "  int bpVisPoint = gl_PrimitiveIDIn + PrimitiveIDOffset + bpVisPrimitiveOffset;\n"
+    : "  int bpVisPoint = gl_PrimitiveIDIn + bpVisPrimitiveOffset;\n";
   std::string perVertex;
   if (plan.AO)
   {

@@ -63,6 +63,7 @@ public:
     bool BackfacePower = false; ///< the FS declares specularPowerUniformBF
     bool EdgesGS = false;
     bool FaceBuffers = false; ///< Face read through gl_PrimitiveID (no geometry shader)
+    bool Composite = false;   ///< drawn by a composite mapper's helper (blocks per draw call)
     std::string Variant;      ///< the scene plan's key
     std::string Key() const;
   };

@@ -6,11 +6,9 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkCompositePolyDataMapper2.h"
 #include "vtkInformation.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -18,7 +16,6 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -141,6 +138,7 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
 {
   Counters counters;
   this->ByProp.clear();
+  this->Composite.BeginFrame();
   if (!plan.Rays() && ren->VisibleActorCount() == 0)
   {
     this->ReleaseCache(); // the scene's geometry went away
@@ -207,12 +205,22 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   {
     for (size_t k = 0; k < this->Traced.size(); ++k)
     {
-      // A composite prop of several blocks is drawn in one program whose primitive and vertex
-      // ids restart per block: only the Pixel layout (Fragment) can address its blocks.
+      // A composite data set's blocks at Face and Vertex: found in its helpers' numbering.
       const void* key = PropKey(this->Traced[k].Actor, true);
-      const bool several = this->ByProp.count(key) != 0;
-      PropLayout& l = this->ByProp[key];
-      l = several && this->Layouts[k].Kind != Layout::Pixel ? PropLayout() : this->Layouts[k];
+      const PropLayout& l = this->Layouts[k];
+      if (this->Traced[k].Block && l.Kind != Layout::Pixel)
+      {
+        vtkBlinnPhongCompositeLayout::Block b;
+        b.Data = this->Traced[k].Data;
+        b.Vertex = l.Kind == Layout::Vertex;
+        b.Offset = l.Offset;
+        b.Points = static_cast<int>(b.Data->GetNumberOfPoints());
+        b.Triangles = this->LastTriangle(k) - this->Rays->GetFirstTriangle(int32_t(k));
+        b.StripOffset = l.StripOffset;
+        this->Composite.Add(key, b);
+        continue;
+      }
+      this->ByProp[key] = l;
     }
   }
   return counters;
@@ -580,50 +588,13 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
 bool vtkBlinnPhongVisibilityStage::Upload(vtkRenderer* ren, long long limit, vtkObject* owner)
 {
   vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!win || !this->UploadData)
+  if (!win || !this->UploadData ||
+    !this->Texture.Upload(win, *this->UploadData, this->UploadStamp, limit, "The visibility buffer",
+      "shadows and ambient occlusion are off this frame.", owner))
   {
     return false;
   }
-  const std::vector<float>& data = *this->UploadData;
-  if (!this->Buffer)
-  {
-    this->Buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->Buffer->SetType(vtkOpenGLBufferObject::TextureBuffer);
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  if (this->Texture->GetContext() != win)
-  {
-    this->UploadedData = nullptr;
-  }
-  this->Texture->SetContext(win);
-  GLint maxTexels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const long long most = limit > 0 ? std::min<long long>(limit, maxTexels) : maxTexels;
-  if (data.size() > static_cast<size_t>(std::max(0LL, most)))
-  {
-    vtkErrorWithObjectMacro(owner, << "The visibility buffer needs " << data.size()
-                                   << " values, more than this OpenGL's buffer textures hold ("
-                                   << most
-                                   << "); shadows and ambient occlusion are off this frame.");
-    return false;
-  }
-  if (this->UploadedData != &data || this->UploadedStamp != this->UploadStamp)
-  {
-    this->UploadedData = nullptr;
-    if (!this->Buffer->Upload(data, vtkOpenGLBufferObject::TextureBuffer) ||
-      !this->Texture->CreateTextureBuffer(
-        static_cast<unsigned int>(data.size()), 1, VTK_FLOAT, this->Buffer))
-    {
-      vtkErrorWithObjectMacro(
-        owner, << "Could not upload the visibility buffer (" << data.size()
-               << " values); shadows and ambient occlusion are off this frame.");
-      return false;
-    }
-    this->UploadedData = &data;
-    this->UploadedStamp = this->UploadStamp;
-  }
-  this->Texture->Activate();
-  this->TextureActive = true;
+  this->Texture.Activate();
   return true;
 }
 
@@ -639,13 +610,35 @@ void vtkBlinnPhongVisibilityStage::ApplyUniforms(vtkShaderProgram* program,
   const Layout layout = program->IsUniformUsed("bpVisViewportSize")
     ? Layout::Pixel
     : (program->IsUniformUsed("bpVisPrimitiveOffset") ? Layout::Triangle : Layout::Vertex);
-  auto it = this->ByProp.find(PropKey(prop, false));
-  const bool found = this->TextureActive && it != this->ByProp.end() && it->second.Kind == layout;
-  program->SetUniformi("bpVisOffset", found ? it->second.Offset : -1);
+  const void* key = PropKey(prop, false);
   program->SetUniformi("bpVisStride", std::max(1, this->Stride));
-  if (this->TextureActive)
+  program->SetUniform2i("bpVisViewportOrigin", this->Viewport);
+  program->SetUniform2i("bpVisViewportSize", this->Viewport + 2);
+  vtkCompositeMapperHelper2* helper = vtkBlinnPhongCompositeLayout::AsHelper(mapper);
+  if (helper && layout != Layout::Pixel && this->Composite.Has(key))
   {
-    program->SetUniformi("bpVisibility", this->Texture->GetTextureUnit());
+    // A composite's blocks (its program counts primitives with VTK's PrimitiveIDOffset).
+    vtkBlinnPhongCompositeLayout::Source source;
+    source.Values = &this->Values;
+    source.Stamp = this->ValuesStamp;
+    source.Stride = std::max(1, this->Stride);
+    source.Unit = this->Texture.GetTextureUnit();
+    int unit = -1, offset = -1;
+    const bool located = this->Texture.IsActive() &&
+      this->Composite.Locate(helper, key, layout == Layout::Vertex, source,
+        this->Texture.GetContext(), unit, offset, owner);
+    program->SetUniformi("bpVisOffset", located ? offset : -1);
+    program->SetUniformi("bpVisibility", located ? unit : source.Unit);
+    program->SetUniformi("bpVisPrimitiveOffset", 0);
+    return;
+  }
+  auto it = this->ByProp.find(key);
+  const bool found =
+    this->Texture.IsActive() && it != this->ByProp.end() && it->second.Kind == layout;
+  program->SetUniformi("bpVisOffset", found ? it->second.Offset : -1);
+  if (this->Texture.IsActive())
+  {
+    program->SetUniformi("bpVisibility", this->Texture.GetTextureUnit());
   }
   int primitiveOffset = 0;
   vtkOpenGLPolyDataMapper* pdm = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
@@ -654,32 +647,20 @@ void vtkBlinnPhongVisibilityStage::ApplyUniforms(vtkShaderProgram* program,
     primitiveOffset = it->second.StripOffset;
   }
   program->SetUniformi("bpVisPrimitiveOffset", primitiveOffset);
-  program->SetUniform2i("bpVisViewportOrigin", this->Viewport);
-  program->SetUniform2i("bpVisViewportSize", this->Viewport + 2);
-  if (!found && !this->WarnedComposite && vtkCompositePolyDataMapper2::SafeDownCast(mapper))
-  {
-    vtkWarningWithObjectMacro(owner,
-      "A composite data set of several blocks receives no shadows or ambient occlusion at Face"
-      " and Vertex frequency (its blocks still cast them; Fragment frequency shades it fully).");
-    this->WarnedComposite = true;
-  }
 }
 
 //------------------------------------------------------------------------------
 void vtkBlinnPhongVisibilityStage::EndFrame()
 {
-  if (this->TextureActive)
-  {
-    this->Texture->Deactivate();
-    this->TextureActive = false;
-  }
+  this->Composite.EndFrame();
+  this->Texture.Deactivate();
 }
 
 //------------------------------------------------------------------------------
 void vtkBlinnPhongVisibilityStage::ReleaseCache()
 {
   this->Cache.Clear();
-  this->UploadedData = nullptr;
+  this->Texture.Forget();
 }
 
 //------------------------------------------------------------------------------
@@ -689,12 +670,6 @@ void vtkBlinnPhongVisibilityStage::ReleaseGraphicsResources(vtkWindow* w)
   // The Embree device and scene go with the GL objects (the next frame rebuilds them).
   this->Rays.reset();
   this->Traced.clear();
-  if (this->Texture)
-  {
-    this->Texture->ReleaseGraphicsResources(w);
-  }
-  if (this->Buffer)
-  {
-    this->Buffer->ReleaseGraphicsResources();
-  }
+  this->Composite.ReleaseGraphicsResources(w);
+  this->Texture.ReleaseGraphicsResources(w);
 }

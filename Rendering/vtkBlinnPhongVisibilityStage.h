@@ -24,8 +24,10 @@
 #ifndef vtkBlinnPhongVisibilityStage_h
 #define vtkBlinnPhongVisibilityStage_h
 
+#include "vtkBlinnPhongCompositeLayout.h"
 #include "vtkBlinnPhongScenePlan.h"
 #include "vtkBlinnPhongVisibilityCache.h"
+#include "vtkBlinnPhongVisibilityTexture.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingSceneReader.h"
 #include "vtkSmartPointer.h"
@@ -36,13 +38,11 @@
 
 class vtkAbstractMapper;
 class vtkObject;
-class vtkOpenGLBufferObject;
 class vtkOpenGLVertexArrayObject;
 class vtkPolyData;
 class vtkProp;
 class vtkRenderer;
 class vtkShaderProgram;
-class vtkTextureObject;
 class vtkWindow;
 
 class vtkBlinnPhongVisibilityStage
@@ -147,15 +147,11 @@ private:
   const std::vector<float>* UploadData = nullptr; // what goes to the GPU this frame, its stamp
   unsigned long long UploadStamp = 0;
   unsigned long long ValuesStamp = 0;
-  const std::vector<float>* UploadedData = nullptr; // what the texture holds, its stamp
-  unsigned long long UploadedStamp = 0;
   bool ValuesChanged = false;
   int Stride = 0;
-  int Viewport[4] = { 0, 0, 0, 0 }; // x, y, width, height of the traced pixels
-  vtkSmartPointer<vtkOpenGLBufferObject> Buffer;
-  vtkSmartPointer<vtkTextureObject> Texture;
-  bool TextureActive = false;
-  bool WarnedComposite = false;
+  int Viewport[4] = { 0, 0, 0, 0 };       // x, y, width, height of the traced pixels
+  vtkBlinnPhongVisibilityTexture Texture; // the frame's buffer on the GPU
+  vtkBlinnPhongCompositeLayout Composite; // where composite blocks are found at Face, Vertex
   vtkSmartPointer<vtkPolyData> Occluders;
   vtkMTimeType TracedOccluders = 0; // the occluders' MTime in the scene (0: none)
   size_t SceneMeshes = 0;           // meshes in the ray service's scene (Traced, then occluders)

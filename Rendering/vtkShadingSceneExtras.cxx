@@ -48,6 +48,7 @@ int AppendCompositeBlocks(vtkActor* actor, vtkMapper* mapper, std::vector<SceneM
     SceneMesh source;
     source.Actor = actor;
     source.Data = pd;
+    source.Block = true;
     source.DataTime = pd->GetMTime();
     std::copy(m->GetData(), m->GetData() + 16, source.Matrix);
     meshes.push_back(source);

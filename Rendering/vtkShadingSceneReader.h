@@ -49,6 +49,7 @@ struct SceneMesh
   double Matrix[16] = {};         ///< the actor's matrix
   vtkIdType PolygonTriangles = 0; ///< triangles from polygons (the strips' follow); set by
                                   ///< ReferenceMeshes()
+  bool Block = false;             ///< a block of a composite data set (AppendCompositeBlocks)
   /// The same triangles in the same place: same actor, data (and its MTime) and matrix.
   bool SameGeometry(const SceneMesh& o) const
   {

@@ -8,6 +8,7 @@
 #include "vtkCubeSource.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereSource.h"
+#include "vtkStripper.h"
 
 #include <gtest/gtest.h>
 
@@ -21,8 +22,9 @@ using namespace vtkBlinnPhongTest;
 namespace
 {
 // The blocks: a 4 x 4 ground (z = 0), a unit box on it and a sphere beside the box, triangles
-// with point normals (the ground's and the sphere's) or without (the box's).
-std::vector<vtkSmartPointer<vtkPolyData>> Blocks()
+// with point normals (the ground's and the sphere's) or without (the box's); with `strips`, the
+// sphere's triangles as triangle strips.
+std::vector<vtkSmartPointer<vtkPolyData>> Blocks(bool strips = false)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> blocks;
   blocks.push_back(MakeSquare(glm::dvec3(0.0), 2.0, 1.0, 48));
@@ -39,6 +41,13 @@ std::vector<vtkSmartPointer<vtkPolyData>> Blocks()
     tri->SetInputConnection(src->GetOutputPort());
     tri->Update();
     blocks.push_back(tri->GetOutput());
+  }
+  if (strips)
+  {
+    vtkNew<vtkStripper> stripper;
+    stripper->SetInputData(blocks.back());
+    stripper->Update();
+    blocks.back() = stripper->GetOutput();
   }
   return blocks;
 }
@@ -63,11 +72,14 @@ Image Render(int frequency, const std::vector<vtkSmartPointer<vtkPolyData>>& blo
   scene.LookAt(glm::dvec3(0.0, -3.0, 8.0), glm::dvec3(0.0));
   scene.AddLight(glm::dvec3(5.0, 0.5, 1.4), true, 30.0);
   vtkNew<vtkMultiBlockDataSet> mb;
+  for (size_t k : composite) // the multiblock's order is the list's
+  {
+    mb->SetBlock(mb->GetNumberOfBlocks(), blocks[k]);
+  }
   for (size_t k = 0; k < blocks.size(); ++k)
   {
     if (std::find(composite.begin(), composite.end(), k) != composite.end())
     {
-      mb->SetBlock(mb->GetNumberOfBlocks(), blocks[k]);
       continue;
     }
     vtkSmartPointer<vtkActor> a = MakeActor(blocks[k]);
@@ -119,18 +131,33 @@ int Shadowed(const Image& img)
 }
 }
 
-// Every block in one composite actor gives the image of three separate actors (Fragment, where
-// each pixel's visibility is traced wherever its block comes from).
-TEST(Composite, BlocksMatchSeparateActorsAtFragment)
+// Every block in one composite actor gives the image of three separate actors at every
+// frequency: at Fragment each pixel's visibility is traced wherever its block comes from; at Face
+// and Vertex the blocks' values are found in the composite helper's numbering (its vertex buffer,
+// its primitives counted with PrimitiveIDOffset), in whichever order the helper keeps its blocks.
+TEST(Composite, BlocksMatchSeparateActorsAtEveryFrequency)
 {
-  const auto blocks = Blocks();
-  const Image separate = Render(vtkBlinnPhongPass::FRAGMENT, blocks, {});
-  const Image combined = Render(vtkBlinnPhongPass::FRAGMENT, blocks, { 0, 1, 2 });
-  const int diff = MaxDiff(separate, combined, [](int, int) { return true; });
-  std::printf("Fragment: composite vs separate actors, max difference %d/255, %d dark pixels\n",
-    diff, Shadowed(separate));
-  EXPECT_GT(Shadowed(separate), 500); // the box's and the sphere's shadows are there
-  EXPECT_LE(diff, 2);
+  for (bool strips : { false, true })
+  {
+    const auto blocks = Blocks(strips);
+    for (int f :
+      { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
+    {
+      const Image separate = Render(f, blocks, {});
+      for (const std::vector<size_t>& composite :
+        std::vector<std::vector<size_t>>{ { 0, 1, 2 }, { 2, 0, 1 }, { 0, 2 } })
+      {
+        const Image combined = Render(f, blocks, composite);
+        const int diff = MaxDiff(separate, combined, [](int, int) { return true; });
+        std::printf("%s%s: composite of %zu blocks (first %zu) vs separate actors, max difference"
+                    " %d/255, %d dark pixels\n",
+          vtkBlinnPhongPass::GetFrequencyAsString(f), strips ? " (sphere as strips)" : "",
+          composite.size(), composite[0], diff, Shadowed(separate));
+        EXPECT_GT(Shadowed(separate), 500); // the box's and the sphere's shadows are there
+        EXPECT_LE(diff, 2);
+      }
+    }
+  }
 }
 
 // A composite of one block is shaded, shadowed and occluded as the poly data itself, at every
