@@ -372,11 +372,14 @@ struct vtkLightVisibility::Internals
     vtkMTimeType ReceiversTime = 0;
     vtkPolyData* Occluders = nullptr;
     vtkMTimeType OccludersTime = 0;
+    vtkPolyData* Additional = nullptr;
+    vtkMTimeType AdditionalTime = 0;
     int Association = -1;
     bool operator==(const Geometry& o) const
     {
       return this->Receivers == o.Receivers && this->ReceiversTime == o.ReceiversTime &&
         this->Occluders == o.Occluders && this->OccludersTime == o.OccludersTime &&
+        this->Additional == o.Additional && this->AdditionalTime == o.AdditionalTime &&
         this->Association == o.Association;
     }
   };
@@ -386,8 +389,8 @@ struct vtkLightVisibility::Internals
   vtkIdType BVHBuilds = 0;
 
   std::vector<FilterLight> ReadLights(std::vector<vtkShadingCore::BlinnPhongLight>& sceneLights);
-  bool UpdateGeometry(vtkPolyData* receivers, vtkPolyData* occluders, int association,
-    const vtkShadingCore::ReferenceScene& lighting, vtkObject* owner);
+  bool UpdateGeometry(vtkPolyData* receivers, vtkPolyData* occluders, vtkPolyData* additional,
+    int association, const vtkShadingCore::ReferenceScene& lighting, vtkObject* owner);
 };
 
 //------------------------------------------------------------------------------
@@ -522,10 +525,12 @@ std::vector<FilterLight> vtkLightVisibility::Internals::ReadLights(
 // Stage 2: the ray service's scene (receivers first, then the occluders) and the shading points;
 // kept while the receivers, the occluders and the association are unchanged.
 bool vtkLightVisibility::Internals::UpdateGeometry(vtkPolyData* receivers, vtkPolyData* occluders,
-  int association, const vtkShadingCore::ReferenceScene& lighting, vtkObject* owner)
+  vtkPolyData* additional, int association, const vtkShadingCore::ReferenceScene& lighting,
+  vtkObject* owner)
 {
   const Geometry key{ receivers, receivers->GetMTime(), occluders,
-    occluders ? occluders->GetMTime() : 0, association };
+    occluders ? occluders->GetMTime() : 0, additional, additional ? additional->GetMTime() : 0,
+    association };
   if (this->Rays && key == this->Built)
   {
     this->Rays->SetLighting(lighting);
@@ -539,9 +544,12 @@ bool vtkLightVisibility::Internals::UpdateGeometry(vtkPolyData* receivers, vtkPo
     this->Points = AtPoints(receivers, receiverMesh);
   }
   scene.Meshes.push_back(std::move(receiverMesh));
-  if (occluders && occluders->GetNumberOfPoints() > 0)
+  for (vtkPolyData* o : { occluders, additional })
   {
-    scene.Meshes.push_back(MeshOf(occluders));
+    if (o && o->GetNumberOfPoints() > 0)
+    {
+      scene.Meshes.push_back(MeshOf(o));
+    }
   }
   auto rays = std::make_unique<vtkShadingCore::RayService>();
   rays->SetErrorHandler(
@@ -582,7 +590,7 @@ int vtkLightVisibility::RequestData(
   {
     return 0;
   }
-  for (vtkPolyData* in : { receivers, occluders })
+  for (vtkPolyData* in : { receivers, occluders, this->AdditionalOccluders.Get() })
   {
     const std::string problem = in ? vtkShadingScene::CellsProblem(in) : std::string();
     if (!problem.empty())
@@ -628,7 +636,8 @@ int vtkLightVisibility::RequestData(
   lighting.AODistance = this->AmbientOcclusionDistance;
   lighting.MinDistance = this->MinimumDistance;
   this->UpdateProgress(0.05);
-  if (!in.UpdateGeometry(receivers, occluders, this->Association, lighting, this))
+  if (!in.UpdateGeometry(
+        receivers, occluders, this->AdditionalOccluders, this->Association, lighting, this))
   {
     return 1;
   }

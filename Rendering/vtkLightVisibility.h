@@ -47,9 +47,12 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkShadingRenderingModule.h" // for export macro
 
+#include "vtkSmartPointer.h" // for AdditionalOccluders
+
 #include <memory> // for std::unique_ptr
 
 class vtkLight;
+class vtkPolyData;
 class vtkLightCollection;
 
 class VTKSHADINGRENDERING_EXPORT vtkLightVisibility : public vtkPolyDataAlgorithm
@@ -125,6 +128,13 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Surfaces that occlude besides port 1's, set by a subclass before RequestData (e.g. the
+   * other MPI ranks' pieces, ParaView's vtkPVLightVisibility); kept in the scene while the same
+   * object with the same MTime is given. Not part of the filter's MTime.
+   */
+  vtkSmartPointer<vtkPolyData> AdditionalOccluders;
 
   int Association = POINTS;
   int AmbientOcclusionSamples = 0;

@@ -40,6 +40,93 @@
         <ShowInMenu category="vtkShading" />
       </Hints>
     </SourceProxy>
+
+    <!-- LightVisibility(Input=..., PointLights=[x, y, z, intensity, ...]): light as data. -->
+    <SourceProxy name="LightVisibility" class="vtkPVLightVisibility" label="Light Visibility">
+      <Documentation
+          short_help="Shadows, 1/r^2 irradiance and ambient occlusion of a mesh as arrays."
+          long_help="Embree shadow and ambient-occlusion rays from the points or cell centroids of a mesh (vtkShading).">
+        The output is the input with the float arrays LightVisibility (one component per light:
+        1 lit, 0 shadowed or facing away), Irradiance (the sum over lights of intensity
+        max(0, n.l) visibility / r^2) and, with ambient-occlusion samples, AmbientOcclusion (the
+        unoccluded fraction of cosine-weighted hemisphere rays). Under MPI every rank receives
+        the other ranks' pieces as occluders, so shadows cross piece boundaries.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The receivers: a polygonal mesh (polygons or strips).</Documentation>
+      </InputProperty>
+      <InputProperty name="Occluders" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>Optional surfaces that occlude besides the receivers.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="PointLights" command="AddPointLight"
+          clean_command="RemoveAllPointLights" repeat_command="1"
+          number_of_elements_per_command="4" number_of_elements="4" default_values="0 0 10 1">
+        <Documentation>
+          Point lights, four numbers each: the position x, y, z and the intensity (falls off as
+          intensity / r^2).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DirectionalLights" command="AddDirectionalLight"
+          clean_command="RemoveAllDirectionalLights" repeat_command="1"
+          number_of_elements_per_command="4" number_of_elements="0">
+        <Documentation>
+          Directional lights, four numbers each: the direction toward the light x, y, z and the
+          intensity (no falloff).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Association" command="SetAssociation" number_of_elements="1"
+          default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Points" />
+          <Entry value="1" text="Cells" />
+        </EnumerationDomain>
+        <Documentation>
+          Points: at the points with their normals (or area-weighted vertex normals); Cells: at
+          the cell centroids with the face normals.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AmbientOcclusionSamples" command="SetAmbientOcclusionSamples"
+          number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>Ambient-occlusion rays per point (0: off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AmbientOcclusionDistance" command="SetAmbientOcclusionDistance"
+          number_of_elements="1" default_values="0">
+        <Documentation>Length of the AO rays (0: a tenth of the scene's diagonal).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumDistance" command="SetMinimumDistance"
+          number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <Documentation>r^2 is clamped below at its square (a light on the surface).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ExchangeOccluders" command="SetExchangeOccluders"
+          number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Under MPI, every rank receives the other ranks' pieces as occluders (their memory: 24
+          bytes a point, 32 a triangle). Off, shadows stop at piece boundaries.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="vtkShading" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="views">

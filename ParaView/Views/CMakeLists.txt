@@ -2,6 +2,7 @@
 vtk_module_add_module(vtkShading::ParaViewViews
   CLASSES
     vtkPVBlinnPhongRenderView
+    vtkPVLightVisibility
   SOURCES
     vtkBlinnPhongSurfaceExchange.cxx
   PRIVATE_HEADERS

@@ -92,13 +92,20 @@ void vtkBlinnPhongSurfaceExchange::Clear()
 vtkPolyData* vtkBlinnPhongSurfaceExchange::Exchange(
   vtkMultiProcessController* controller, vtkRenderer* renderer)
 {
+  return this->Exchange(controller, vtkShadingSurfaces::Signature(renderer),
+    [renderer](vtkPolyData* local) { vtkShadingSurfaces::Collect(renderer, local); });
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkBlinnPhongSurfaceExchange::Exchange(vtkMultiProcessController* controller,
+  vtkMTimeType signature, const std::function<void(vtkPolyData*)>& collect)
+{
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
   if (ranks < 2)
   {
     this->Clear();
     return this->Occluders;
   }
-  const vtkMTimeType signature = vtkShadingSurfaces::Signature(renderer);
   int changed = (!this->HaveSignature || signature != this->LastSignature) ? 1 : 0, anyChanged = 0;
   controller->AllReduce(&changed, &anyChanged, 1, vtkCommunicator::MAX_OP);
   this->LastSignature = signature;
@@ -109,7 +116,7 @@ vtkPolyData* vtkBlinnPhongSurfaceExchange::Exchange(
   }
 
   vtkNew<vtkPolyData> local;
-  vtkShadingSurfaces::Collect(renderer, local);
+  collect(local);
   const Packed mine = Pack(local);
   const vtkIdType sizes[2] = { static_cast<vtkIdType>(mine.Points.size()),
     static_cast<vtkIdType>(mine.Cells.size()) };

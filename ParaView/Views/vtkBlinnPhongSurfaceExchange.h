@@ -20,6 +20,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <functional>
+
 class vtkMultiProcessController;
 class vtkPolyData;
 class vtkRenderer;
@@ -36,6 +38,13 @@ public:
    * while no rank's surfaces changed.
    */
   vtkPolyData* Exchange(vtkMultiProcessController* controller, vtkRenderer* renderer);
+
+  /**
+   * The same for any surfaces (collective): `collect` writes this rank's (polygons and strips
+   * are sent), called only when some rank's `signature` differs from its last one.
+   */
+  vtkPolyData* Exchange(vtkMultiProcessController* controller, vtkMTimeType signature,
+    const std::function<void(vtkPolyData*)>& collect);
 
   /// Forget the occluders (a render that is not distributed).
   void Clear();

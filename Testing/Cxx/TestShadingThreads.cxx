@@ -25,6 +25,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -243,7 +244,10 @@ TEST(Threads, LightVisibilityIsTheSameOnOneToFourSMPThreads)
   for (int n = 3; n >= 1; --n)
   {
     vtkSMPTools::Initialize(n);
-    EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), n);
+    // TBB takes n; the STDThread backend (the tsan preset's) at most the hardware's threads.
+    EXPECT_LE(vtkSMPTools::GetEstimatedNumberOfThreads(), n);
+    EXPECT_GE(vtkSMPTools::GetEstimatedNumberOfThreads(),
+      std::min(n, static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
     EXPECT_EQ(VisibilityArrays(input, occluder, 1), four) << n << " threads";
   }
 }
