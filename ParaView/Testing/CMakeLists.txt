@@ -73,6 +73,16 @@ vtkshading_pv_test("normals.noghosts.np2" NP 2 SCRIPT normals_ghosts.py
   ARGS "${_bunny}" "${_vtkshading_out}/normals-noghosts-np2.png" noghosts
   EXPECT "vtkshading-check: ok")
 
+# Light as data across pieces: every cell's LightVisibility and Irradiance equal the serial ones
+# with the occluder exchange; without it, at np 2, shadows stop at piece boundaries (some cells
+# differ), so the check can fail.
+foreach (np IN ITEMS 1 2 3)
+  vtkshading_pv_test("light_visibility.np${np}" NP ${np} SCRIPT light_visibility.py
+    ARGS "${_bunny}" exchange EXPECT "vtkshading-check: ok")
+endforeach ()
+vtkshading_pv_test("light_visibility.noexchange.np2" NP 2 SCRIPT light_visibility.py
+  ARGS "${_bunny}" noexchange EXPECT "vtkshading-check: ok")
+
 # Bad input through the proxies: errors, empty outputs, no crash and no rank left waiting.
 foreach (np IN ITEMS 1 2)
   vtkshading_pv_test("bad_input.np${np}" NP ${np}

@@ -208,4 +208,7 @@ void vtkPVLightVisibility::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DirectionalLights: " << this->Internal->DirectionalLights.size() << "\n";
   os << indent << "ExchangeOccluders: " << this->ExchangeOccluders << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "ExchangeBytesSent: " << this->Internal->Exchange.GetBytesSent() << "\n";
+  os << indent << "ExchangeBytesReceived: " << this->Internal->Exchange.GetBytesReceived() << "\n";
+  os << indent << "NumberOfExchanges: " << this->Internal->Exchange.GetNumberOfExchanges() << "\n";
 }
