@@ -177,8 +177,8 @@ int vtkPVLightVisibility::RequestData(
   {
     // Every rank takes part, whatever its input (collective).
     const vtkMTimeType signature = (receivers ? receivers->GetMTime() : 0) * 1000003u +
-      (occluders ? occluders->GetMTime() : 0) +
-      reinterpret_cast<uintptr_t>(receivers) * 31u + reinterpret_cast<uintptr_t>(occluders);
+      (occluders ? occluders->GetMTime() : 0) + reinterpret_cast<uintptr_t>(receivers) * 31u +
+      reinterpret_cast<uintptr_t>(occluders);
     this->AdditionalOccluders = this->Internal->Exchange.Exchange(c, signature,
       [&](vtkPolyData* local)
       {

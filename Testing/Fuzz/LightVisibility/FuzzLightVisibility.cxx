@@ -85,11 +85,7 @@ void CheckOutput(vtkLightVisibility* filter, int lights)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const bool quiet = []
-  {
-    vtkObject::GlobalWarningDisplayOff();
-    return true;
-  }();
+  static const bool quiet = (vtkObject::GlobalWarningDisplayOff(), true); // once per process
   (void)quiet;
   Input in(data, size);
   vtkSmartPointer<vtkPolyData> receivers = vtkShadingFuzz::FuzzPolyData(in);

@@ -290,11 +290,7 @@ void ThroughVTK(Input& in, const ReferenceScene& scene, const ReferenceCamera& c
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const bool quiet = []
-  {
-    vtkObject::GlobalWarningDisplayOff();
-    return true;
-  }();
+  static const bool quiet = (vtkObject::GlobalWarningDisplayOff(), true); // once per process
   (void)quiet;
   // One renderer for the process: its Embree device is created once (as a long-lived pass or
   // filter keeps it), its scene rebuilt for every input.
