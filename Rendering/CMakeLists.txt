@@ -60,6 +60,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingSceneExtras.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
+    vtkBlinnPhongProgramBudget.cxx
     vtkBlinnPhongShaderBuilder.cxx
     vtkBlinnPhongVisibilityCache.cxx
     vtkBlinnPhongVisibilityStage.cxx
@@ -73,6 +74,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongFaceBuffers.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
+    vtkBlinnPhongProgramBudget.h
     vtkBlinnPhongMapperAccess.h
     vtkBlinnPhongShaderBuilder.h
     vtkBlinnPhongVisibilityCache.h

@@ -4,6 +4,7 @@
 // The stages of a frame, in order (see ARCHITECTURE.md).
 #include "vtkBlinnPhongFaceBuffers.h"
 #include "vtkBlinnPhongLightUniforms.h"
+#include "vtkBlinnPhongProgramBudget.h"
 #include "vtkBlinnPhongScenePlan.h"
 #include "vtkBlinnPhongShaderBuilder.h"
 #include "vtkBlinnPhongVisibilityStage.h"
@@ -17,6 +18,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkShadingSettingChecks.h"
@@ -34,6 +36,7 @@ struct vtkBlinnPhongPass::Internals
   vtkBlinnPhongShaderBuilder Shaders;
   vtkBlinnPhongVisibilityStage Visibility;
   vtkBlinnPhongFaceBuffers Faces; // Face without a geometry shader
+  vtkBlinnPhongProgramBudget Programs;
   vtkRenderer* Renderer = nullptr;
   // Depth peeling: the peeling pass put around the delegate's translucent step, and that step.
   vtkSmartPointer<vtkDepthPeelingPass> Peeling;
@@ -87,6 +90,8 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CacheMemory: " << this->GetCacheMemory() << " bytes (at most "
      << this->MaximumCacheMemory << ")\n";
   os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
+  os << indent << "MaximumShaderPrograms: " << this->MaximumShaderPrograms << " ("
+     << this->GetNumberOfShaderProgramsReleased() << " released)\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
   os << indent << "Occluders: " << this->GetOccluders() << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
@@ -187,6 +192,22 @@ void vtkBlinnPhongPass::SetMaximumVisibilityBufferSize(vtkIdType values)
 }
 
 //------------------------------------------------------------------------------
+void vtkBlinnPhongPass::SetMaximumShaderPrograms(int programs)
+{
+  if (programs < 1)
+  {
+    vtkErrorMacro("MaximumShaderPrograms must be >= 1, got " << programs << ".");
+    return;
+  }
+  vtkShadingSettings::Set(this, true, this->MaximumShaderPrograms, programs);
+}
+
+vtkIdType vtkBlinnPhongPass::GetNumberOfShaderProgramsReleased()
+{
+  return static_cast<vtkIdType>(this->Internal->Programs.GetNumberOfReleased());
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkBlinnPhongPass::GetCacheMemory()
 {
   return static_cast<vtkIdType>(this->Internal->Visibility.GetCacheMemory());
@@ -259,6 +280,7 @@ void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
     this->Internal->Peeling->ReleaseGraphicsResources(w);
   }
   this->Internal->Faces.ReleaseGraphicsResources(w);
+  this->Internal->Programs.Clear();
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -291,6 +313,7 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   this->PostRender(s);
   in.Visibility.EndFrame();
   in.Faces.EndFrame();
+  in.Programs.EndFrame(ren->GetRenderWindow(), this->MaximumShaderPrograms);
   in.Renderer = nullptr;
 }
 
@@ -421,6 +444,7 @@ bool vtkBlinnPhongPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstra
     return true; // a program this pass did not rewrite
   }
   Internals& in = *this->Internal;
+  in.Programs.Use(program);
   in.Lights.Apply(program, prop, this->Falloff, this->MinimumDistance, this);
   in.Visibility.ApplyUniforms(program, mapper, prop, vao, this);
   if (!in.Faces.Apply(program, mapper, vao, in.Renderer))

@@ -241,6 +241,20 @@ public:
 
   ///@{
   /**
+   * A budget of compiled shader programs of this pass's rewrites (default 64; it must be >= 1).
+   * Every scene plan is a shader variant, and VTK's shader cache keeps every program it compiled
+   * until the window's ReleaseGraphicsResources (about 0.4 MB each on llvmpipe): after each
+   * frame the compiled programs beyond the budget that the frame did not use give back their GL
+   * program, least recently used first, and VTK compiles one again when it is next used.
+   * GetNumberOfShaderProgramsReleased() counts them.
+   */
+  void SetMaximumShaderPrograms(int programs);
+  vtkGetMacro(MaximumShaderPrograms, int);
+  vtkIdType GetNumberOfShaderProgramsReleased();
+  ///@}
+
+  ///@{
+  /**
    * Occluders: surfaces in world coordinates (points, polygons and strips) that cast shadows and
    * occlude ambient-occlusion rays but are not drawn by this renderer, e.g. the surfaces the other
    * ranks of a distributed render draw (vtkShadingSurfaces::Collect gives a renderer's). Their
@@ -330,6 +344,7 @@ protected:
   vtkTypeBool UseVisibilityCache = 1;
   vtkIdType MaximumCacheMemory = vtkIdType(256) << 20;
   vtkIdType MaximumVisibilityBufferSize = 0;
+  int MaximumShaderPrograms = 64;
   vtkIdType NumberOfCachedShadingPointsLastFrame = 0;
 
 private:

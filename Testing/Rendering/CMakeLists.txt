@@ -4,14 +4,17 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingOpenGL2 RenderingFreeType Filt
   FiltersCore IOPLY IOImage TestingRendering)
 
 find_package(X11 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
   TestShadingFigures.cxx TestPassEffects.cxx TestPassGeometryShaders.cxx TestVisibilityCache.cxx
-  TestPassTransmission.cxx TestPassDepthPeeling.cxx TestPassComposite.cxx)
+  TestPassTransmission.cxx TestPassDepthPeeling.cxx TestPassComposite.cxx
+  TestPassProgramBudget.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11)
+  VTK::FiltersSources VTK::FiltersCore VTK::IOPLY VTK::IOImage VTK::TestingRendering X11::X11
+  OpenGL::OpenGL)
 target_include_directories(TestBlinnPhongPass PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 target_compile_definitions(TestBlinnPhongPass PRIVATE
@@ -37,6 +40,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassDepthPeeling:DepthPeeling.*"
   "BlinnPhongPassGeometryShaders:GeometryShaders.*"
   "BlinnPhongPassComposite:Composite.*"
+  "BlinnPhongPassProgramBudget:ProgramBudget.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
