@@ -628,7 +628,10 @@ void vtkBlinnPhongVisibilityStage::ApplyUniforms(vtkShaderProgram* program,
       this->Composite.Locate(helper, key, layout == Layout::Vertex, source,
         this->Texture.GetContext(), unit, offset, owner);
     program->SetUniformi("bpVisOffset", located ? offset : -1);
-    program->SetUniformi("bpVisibility", located ? unit : source.Unit);
+    if ((located ? unit : source.Unit) >= 0)
+    {
+      program->SetUniformi("bpVisibility", located ? unit : source.Unit);
+    }
     program->SetUniformi("bpVisPrimitiveOffset", 0);
     return;
   }

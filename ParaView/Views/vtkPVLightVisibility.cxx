@@ -70,14 +70,16 @@ void AppendOwnedSurfaces(vtkPolyData* in, vtkPolyData* out)
   }
 }
 
-// Removes `lights` from the filter's collection.
-void RemoveLights(vtkLightCollection* collection, std::vector<vtkSmartPointer<vtkLight>>& lights)
+// Removes `lights` from the filter's collection; whether there were any.
+bool RemoveLights(vtkLightCollection* collection, std::vector<vtkSmartPointer<vtkLight>>& lights)
 {
   for (vtkLight* l : lights)
   {
     collection->RemoveItem(l);
   }
+  const bool any = !lights.empty();
   lights.clear();
+  return any;
 }
 }
 
@@ -114,9 +116,8 @@ void vtkPVLightVisibility::AddPointLight(double x, double y, double z, double in
 
 void vtkPVLightVisibility::RemoveAllPointLights()
 {
-  if (!this->Internal->PointLights.empty())
+  if (RemoveLights(this->GetLights(), this->Internal->PointLights))
   {
-    RemoveLights(this->GetLights(), this->Internal->PointLights);
     this->Modified();
   }
 }
@@ -143,9 +144,8 @@ void vtkPVLightVisibility::AddDirectionalLight(double x, double y, double z, dou
 
 void vtkPVLightVisibility::RemoveAllDirectionalLights()
 {
-  if (!this->Internal->DirectionalLights.empty())
+  if (RemoveLights(this->GetLights(), this->Internal->DirectionalLights))
   {
-    RemoveLights(this->GetLights(), this->Internal->DirectionalLights);
     this->Modified();
   }
 }
