@@ -54,7 +54,7 @@ void vtkBlinnPhongCompositeLayout::BeginFrame()
 
 void vtkBlinnPhongCompositeLayout::Add(const void* prop, const Block& block)
 {
-  this->Blocks[prop].push_back(block);
+  this->Blocks[prop][block.Data] = block;
 }
 
 //------------------------------------------------------------------------------
@@ -63,19 +63,19 @@ void vtkBlinnPhongCompositeLayout::Add(const void* prop, const Block& block)
 // primitive counted as PrimitiveIDOffset counts them (the polygons' triangles and the strips'
 // triangles of each block start at its primitive offsets).
 std::vector<vtkBlinnPhongCompositeLayout::Copy> vtkBlinnPhongCompositeLayout::Copies(
-  vtkCompositeMapperHelper2* helper, const std::vector<Block>& blocks, bool vertex, int stride)
+  vtkCompositeMapperHelper2* helper, const BlockMap& blocks, bool vertex, int stride)
 {
   std::vector<Copy> copies;
   const long long s = stride;
   for (const auto& drawn : HelperAccess::BlocksOf(helper))
   {
     const vtkCompositeMapperHelperData* hdata = drawn.second;
-    auto b = std::find_if(blocks.begin(), blocks.end(),
-      [&](const Block& k) { return k.Data == drawn.first && k.Vertex == vertex; });
-    if (!hdata || b == blocks.end())
+    auto found = blocks.find(drawn.first);
+    if (!hdata || found == blocks.end() || found->second.Vertex != vertex)
     {
       continue;
     }
+    const Block* b = &found->second;
     if (vertex)
     {
       if (static_cast<long long>(hdata->NextVertex) - hdata->StartVertex == b->Points)

@@ -25,6 +25,7 @@
 
 #include <map>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 class vtkAbstractMapper;
@@ -83,6 +84,7 @@ public:
   void ReleaseGraphicsResources(vtkWindow* w);
 
 private:
+  using BlockMap = std::unordered_map<const vtkPolyData*, Block>; // a prop's blocks by data
   // A copy of `Count` floats from the stage's buffer at `From` to the helper's numbering at `To`.
   struct Copy
   {
@@ -104,12 +106,12 @@ private:
     bool Used = false;
   };
   static std::vector<Copy> Copies(
-    vtkCompositeMapperHelper2* helper, const std::vector<Block>& blocks, bool vertex, int stride);
+    vtkCompositeMapperHelper2* helper, const BlockMap& blocks, bool vertex, int stride);
   bool Upload(Remap& remap, const std::vector<Copy>& copies, const Source& source,
     vtkOpenGLRenderWindow* win, vtkObject* owner);
   void Deactivate();
 
-  std::map<const void*, std::vector<Block>> Blocks;
+  std::map<const void*, BlockMap> Blocks;                             // per prop
   std::map<std::tuple<const void*, const void*, bool>, Remap> Remaps; // (prop, helper, vertex)
   vtkBlinnPhongVisibilityTexture* Active = nullptr;
   long long RemapUploads = 0;
