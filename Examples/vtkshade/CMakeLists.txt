@@ -118,6 +118,18 @@ foreach (_file IN ITEMS tet.obj tet.stl tet.vtk tetgrid.vtk tet.vtp tet.gltf)
     ARGS "${_dir}/${_file}" -o "${_dir}/${_file}.png" --size 200x200 --camera 30,20,1)
 endforeach ()
 
+# Binary STL: a correct count, and a zero count (common in the wild; the reader counts by the
+# file's length). A header that claims more triangles than the file holds is refused before
+# vtkSTLReader would size its arrays by it (4e9 triangles: about 200 GB).
+foreach (_file IN ITEMS tet_binary.stl tet_binary_nocount.stl)
+  vtkshade_ok(Format.${_file} ${_file}.png 200x200 STDOUT "mesh: 4 points, 4 triangles"
+    ARGS "${PROJECT_SOURCE_DIR}/Testing/Data/${_file}" -o "${_dir}/${_file}.png" --size 200x200
+    --camera 30,20,1)
+endforeach ()
+vtkshade_fail(TruncatedBinarySTL
+  STDERR "truncated_binary.stl': truncated binary STL \\(its header claims 4000000000 triangles, the file holds 1\\)"
+  ARGS "${PROJECT_SOURCE_DIR}/Testing/Data/truncated_binary.stl" -o "${_dir}/x.png")
+
 # Upper-case extensions reach the reader (vtkGLTFReader compares ".glb" case by case).
 vtkshade_ok(Format.UpperGLTF tet_upper.png 200x200
   ARGS "${_dir}/tet_upper.GLTF" -o "${_dir}/tet_upper.png" --size 200x200 --camera 30,20,1)

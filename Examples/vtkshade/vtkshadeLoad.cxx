@@ -23,6 +23,8 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -181,6 +183,40 @@ private:
   std::vector<std::string> Links;
 };
 
+// Fails on a binary STL whose header claims more triangles than the file holds: vtkSTLReader
+// (VTK 9.1) sizes its arrays by the larger of the header's count and the file's length, so a
+// corrupt 84-byte file could ask for 4e9 triangles (about 200 GB) before reading a single one.
+// An ASCII STL (as vtksys classifies it, like the reader does) is not affected.
+void CheckBinarySTL(const std::string& path, const std::string& what)
+{
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
+  {
+    return;
+  }
+  const unsigned long length = vtksys::SystemTools::FileLength(path);
+  unsigned char count[4] = { 0, 0, 0, 0 };
+  FILE* f = std::fopen(path.c_str(), "rb");
+  const bool header = f && std::fseek(f, 80, SEEK_SET) == 0 && std::fread(count, 1, 4, f) == 4;
+  if (f)
+  {
+    std::fclose(f);
+  }
+  if (!header)
+  {
+    Fail(what + ": a binary STL needs an 84-byte header, the file has " + std::to_string(length) +
+      " bytes");
+  }
+  const unsigned long claimed = static_cast<unsigned long>(count[0]) |
+    (static_cast<unsigned long>(count[1]) << 8) | (static_cast<unsigned long>(count[2]) << 16) |
+    (static_cast<unsigned long>(count[3]) << 24);
+  const unsigned long held = (length - 84) / 50;
+  if (claimed > held)
+  {
+    Fail(what + ": truncated binary STL (its header claims " + std::to_string(claimed) +
+      " triangles, the file holds " + std::to_string(held) + ")");
+  }
+}
+
 // Reads path with the reader its extension ext names.
 vtkSmartPointer<vtkDataObject> ReadData(
   const std::string& path, const std::string& ext, CapturingOutputWindow* log)
@@ -197,6 +233,7 @@ vtkSmartPointer<vtkDataObject> ReadData(
   }
   else if (ext == ".stl")
   {
+    CheckBinarySTL(path, what);
     data = Read<vtkSTLReader>(path, log, what);
   }
   else if (ext == ".off")
