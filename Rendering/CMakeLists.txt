@@ -64,7 +64,9 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongShaderBuilder.cxx
     vtkBlinnPhongVisibilityCache.cxx
     vtkBlinnPhongVisibilityStage.cxx
+    vtkBlinnPhongVisibilityPixels.cxx
     vtkBlinnPhongVisibilityTexture.cxx
+    vtkBlinnPhongPixelTriangles.cxx
     ${_vtkshading_glsl_sources}
   PRIVATE_HEADERS
     vtkShadingSceneReader.h
@@ -78,6 +80,8 @@ vtk_module_add_module(vtkShading::Rendering
     vtkBlinnPhongMapperAccess.h
     vtkBlinnPhongShaderBuilder.h
     vtkBlinnPhongVisibilityCache.h
+    vtkBlinnPhongPixelTriangles.h
+    vtkBlinnPhongVisibilityBatch.h
     vtkBlinnPhongVisibilityStage.h
     vtkBlinnPhongVisibilityTexture.h
     ${_vtkshading_glsl_headers})

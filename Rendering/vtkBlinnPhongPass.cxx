@@ -90,6 +90,8 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CacheMemory: " << this->GetCacheMemory() << " bytes (at most "
      << this->MaximumCacheMemory << ")\n";
   os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
+  os << indent << "RasterShadingPoints: " << this->RasterShadingPoints << " ("
+     << this->NumberOfRasterizedShadingPointsLastFrame << " last frame)\n";
   os << indent << "MaximumShaderPrograms: " << this->MaximumShaderPrograms << " ("
      << this->GetNumberOfShaderProgramsReleased() << " released)\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
@@ -396,9 +398,11 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   options.Cache = this->UseVisibilityCache != 0;
   options.MaximumCacheBytes = static_cast<size_t>(this->MaximumCacheMemory);
   options.MaximumBufferValues = this->MaximumVisibilityBufferSize;
+  options.RasterPoints = this->RasterShadingPoints != 0;
   const vtkBlinnPhongVisibilityStage::Counters c =
     in.Visibility.Trace(ren, in.Plan, lighting, options, this);
   this->NumberOfCachedShadingPointsLastFrame = c.CachedPoints;
+  this->NumberOfRasterizedShadingPointsLastFrame = c.RasterPoints;
   this->NumberOfBVHBuilds += c.BVHBuilds;
   this->LastBVHBuildTime = c.BVHBuildTime;
   this->LastRayTime = c.RayTime;

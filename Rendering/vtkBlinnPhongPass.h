@@ -241,6 +241,23 @@ public:
 
   ///@{
   /**
+   * Fragment shading points from the rasterizer (on by default): instead of one CPU primary ray
+   * per pixel, the traced meshes are drawn once more into an offscreen target that records, per
+   * pixel, the triangle at its centre, and the target is read back; each pixel's point is then
+   * rebuilt exactly on that triangle in double (where the pixel's ray meets it), so its error
+   * bound and ray offsets are those of a traced hit. Translucent meshes' own pixel layers keep
+   * their primary rays. Off, or when the GPU cannot draw the target, every layer is traced.
+   * NumberOfRasterizedShadingPointsLastFrame counts the points the rasterizer found (they cast no
+   * primary ray).
+   */
+  vtkSetMacro(RasterShadingPoints, vtkTypeBool);
+  vtkGetMacro(RasterShadingPoints, vtkTypeBool);
+  vtkBooleanMacro(RasterShadingPoints, vtkTypeBool);
+  vtkGetMacro(NumberOfRasterizedShadingPointsLastFrame, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * A budget of compiled shader programs of this pass's rewrites (default 64; it must be >= 1).
    * Every scene plan is a shader variant, and VTK's shader cache keeps every program it compiled
    * until the window's ReleaseGraphicsResources (about 0.4 MB each on llvmpipe): after each
@@ -346,6 +363,8 @@ protected:
   vtkIdType MaximumVisibilityBufferSize = 0;
   int MaximumShaderPrograms = 64;
   vtkIdType NumberOfCachedShadingPointsLastFrame = 0;
+  vtkTypeBool RasterShadingPoints = 1;
+  vtkIdType NumberOfRasterizedShadingPointsLastFrame = 0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;

@@ -2,6 +2,7 @@
 #include "vtkBlinnPhongVisibilityStage.h"
 
 #include "vtkBlinnPhongMapperAccess.h"
+#include "vtkBlinnPhongVisibilityBatch.h"
 #include "vtkShadingSceneExtras.h"
 
 #include "vtkActor.h"
@@ -30,73 +31,11 @@ using vtkShadingCore::ShadePoint;
 using vtkShadingCore::ShadingFrequency;
 using Clock = std::chrono::steady_clock;
 
+using vtkBlinnPhongVisibility::TraceInBlocks;
+using vtkBlinnPhongVisibility::VisibilityBatch;
+
 namespace
 {
-// Shading points go to the ray service in blocks (their rays are traced with rtcOccluded1M).
-struct VisibilityBatch
-{
-  const vtkShadingCore::RayService& Rays;
-  RayCounts Counts;
-  std::vector<ShadePoint> Points;
-  std::vector<float*> Out;
-  static constexpr size_t Size = 256;
-
-  explicit VisibilityBatch(const vtkShadingCore::RayService& rays)
-    : Rays(rays)
-  {
-  }
-  void Add(const ShadePoint& sp, float* out)
-  {
-    this->Points.push_back(sp);
-    this->Out.push_back(out);
-    if (this->Points.size() == Size)
-    {
-      this->Flush();
-    }
-  }
-  void Flush()
-  {
-    this->Rays.ComputeVisibility(
-      this->Points.data(), this->Out.data(), this->Points.size(), this->Counts);
-    this->Points.clear();
-    this->Out.clear();
-  }
-};
-
-// Ray counts added up from the threads of one vtkSMPTools::For.
-class SharedCounts
-{
-public:
-  void Add(const RayCounts& c)
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    this->Total += c;
-  }
-  const RayCounts& Get() const { return this->Total; }
-
-private:
-  std::mutex Mutex;
-  RayCounts Total;
-};
-
-// Runs body(batch, i0, i1) over [begin, end) with vtkSMPTools, a batch per task, and returns
-// the rays of all of them.
-template <typename Body>
-RayCounts TraceInBlocks(
-  const vtkShadingCore::RayService& rays, vtkIdType begin, vtkIdType end, Body&& body)
-{
-  SharedCounts total;
-  vtkSMPTools::For(begin, end,
-    [&](vtkIdType i0, vtkIdType i1)
-    {
-      VisibilityBatch batch(rays);
-      body(batch, i0, i1);
-      batch.Flush();
-      total.Add(batch.Counts);
-    });
-  return total.Get();
-}
-
 // Where a prop's layout is found: its property keys (created when `create`), shared with the
 // device actor some actors draw through, else the prop itself.
 const void* PropKey(vtkProp* prop, bool create)
@@ -173,8 +112,8 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
   if (plan.Frequency == ShadingFrequency::Fragment)
   {
-    this->TracePixels(
-      ren, this->Cache.Acquire(Kind::Pixels, values / this->Stride, this->Stride), counters);
+    this->TracePixels(ren, this->Cache.Acquire(Kind::Pixels, values / this->Stride, this->Stride),
+      options.RasterPoints, counters);
   }
   else
   {
@@ -294,6 +233,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   }
   counters.BVHBuilds = 1;
   counters.BVHBuildTime = Seconds(t0);
+  ++this->SceneStamp;
   return true;
 }
 
@@ -350,97 +290,6 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
       stride * (l.Kind == Layout::Vertex ? 2 * size_t(pd->GetNumberOfPoints()) : size_t(tris));
   }
   return values;
-}
-
-//------------------------------------------------------------------------------
-// Fragment: primary rays through the pixel centres of the viewport (the inverse of the camera's
-// composite projection, so perspective, parallel and off-axis cameras all work), a row at a
-// time, then the visibility of each hit. A table traced for the same camera and viewport is
-// reused whole.
-void vtkBlinnPhongVisibilityStage::TracePixels(vtkRenderer* ren, Table* table, Counters& counters)
-{
-  const vtkShadingCore::RayService& rays = *this->Rays;
-  vtkCamera* cam = ren->GetActiveCamera();
-  const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
-  const int w = this->Viewport[2], h = this->Viewport[3];
-  vtkNew<vtkMatrix4x4> inv;
-  inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
-    h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
-  const bool parallel = cam->GetParallelProjection() != 0;
-  std::vector<double> view(inv->GetData(), inv->GetData() + 16);
-  view.insert(view.end(), { eye.x, eye.y, eye.z, parallel ? 1.0 : 0.0 });
-  view.insert(view.end(), this->Viewport, this->Viewport + 4);
-  std::vector<float>& target = table ? table->Data : this->Values;
-  this->UploadData = &target;
-  if (table && table->Valid && table->ViewKey == view)
-  {
-    counters.CachedPoints += table->ValidPoints;
-    this->UploadStamp = table->Stamp;
-    return;
-  }
-  std::fill(target.begin(), target.end(), 1.0f);
-  inv->Invert();
-  const size_t stride = static_cast<size_t>(this->Stride);
-  float* out = target.data();
-  std::atomic<long long> points(0);
-  const vtkIdType layers = static_cast<vtkIdType>(this->PixelLayers.size());
-  counters.Rays += TraceInBlocks(rays, 0, h * layers,
-    [&](VisibilityBatch& batch, vtkIdType r0, vtkIdType r1)
-    {
-      std::vector<glm::dvec3> origins(w), directions(w);
-      std::vector<vtkShadingCore::PrimaryHit> hits(w);
-      std::vector<int> column(w);
-      for (vtkIdType r = r0; r < r1; ++r)
-      {
-        // Row j of layer r / h: the opaque meshes, or one translucent mesh.
-        const vtkIdType j = r % h, layer = r / h;
-        size_t n = 0;
-        for (int i = 0; i < w; ++i)
-        {
-          const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
-          double pn[4] = { x, y, -1.0, 1.0 }, pf[4] = { x, y, 1.0, 1.0 }, a[4], b[4];
-          inv->MultiplyPoint(pn, a);
-          inv->MultiplyPoint(pf, b);
-          const glm::dvec3 na = glm::dvec3(a[0], a[1], a[2]) / a[3];
-          const glm::dvec3 d = glm::dvec3(b[0], b[1], b[2]) / b[3] - na;
-          const double len = glm::length(d);
-          if (!(len > 0.0) || !std::isfinite(len))
-          {
-            ++batch.Counts.Skipped;
-            continue;
-          }
-          origins[n] = parallel ? na : eye;
-          directions[n] = d / len;
-          column[n] = i;
-          ++n;
-        }
-        rays.TracePrimary(origins.data(), directions.data(), n, hits.data(), batch.Counts,
-          this->PixelLayers[layer]);
-        for (size_t k = 0; k < n; ++k)
-        {
-          if (hits[k].Mesh >= 0)
-          {
-            const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
-            const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
-            batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
-            ++points;
-          }
-        }
-      }
-    });
-  if (table)
-  {
-    table->Valid = true;
-    table->ViewKey = std::move(view);
-    table->ValidPoints = points;
-    table->Stamp = this->Cache.NextStamp();
-    this->UploadStamp = table->Stamp;
-  }
-  else
-  {
-    this->ValuesStamp = this->Cache.NextStamp();
-    this->UploadStamp = this->ValuesStamp;
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -675,4 +524,6 @@ void vtkBlinnPhongVisibilityStage::ReleaseGraphicsResources(vtkWindow* w)
   this->Traced.clear();
   this->Composite.ReleaseGraphicsResources(w);
   this->Texture.ReleaseGraphicsResources(w);
+  this->Raster.ReleaseGraphicsResources(w);
+  this->PixelIds = std::vector<uint32_t>();
 }

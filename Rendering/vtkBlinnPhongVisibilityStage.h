@@ -10,12 +10,14 @@
  *   its visibility changes. Embree's errors become the pass's vtkErrorMacro.
  * - Shading points at the frequency, laid out per prop in one float buffer: Face, one per
  *   triangle centroid; Vertex, two per vertex (n and -n, only the sides some triangle uses);
- *   Fragment, one per pixel of the viewport, found by batched primary rays through the pixel
- *   centres (the inverse composite projection, so any camera works). With translucent meshes,
- *   that layer's primary rays skip them (an opaque surface seen through a translucent one gets
- *   its own visibility), and each translucent mesh has a pixel layer of its own whose rays hit
- *   only it (per pixel, its nearest surface: the back faces of a closed translucent surface use
- *   the visibility of its front faces).
+ *   Fragment, one per pixel of the viewport: the triangle the rasterizer puts at each pixel
+ *   centre (vtkBlinnPhongPixelTriangles, a GPU read-back) with the point rebuilt exactly on it,
+ *   or, without that (Options::RasterPoints off, or the GPU cannot), batched primary rays
+ *   through the pixel centres (the inverse composite projection, so any camera works). With
+ *   translucent meshes, that layer skips them (an opaque surface seen through a translucent one
+ *   gets its own visibility), and each translucent mesh has a pixel layer of its own whose
+ *   primary rays hit only it (per pixel, its nearest surface: the back faces of a closed
+ *   translucent surface use the visibility of its front faces).
  * - Traced in blocks of 256 points per thread (vtkSMPTools), uploaded as a buffer texture that
  *   every rewritten stage texelFetches; its size is checked against GL_MAX_TEXTURE_BUFFER_SIZE.
  *
@@ -25,6 +27,7 @@
 #define vtkBlinnPhongVisibilityStage_h
 
 #include "vtkBlinnPhongCompositeLayout.h"
+#include "vtkBlinnPhongPixelTriangles.h"
 #include "vtkBlinnPhongScenePlan.h"
 #include "vtkBlinnPhongVisibilityCache.h"
 #include "vtkBlinnPhongVisibilityTexture.h"
@@ -68,6 +71,7 @@ public:
     bool Cache = true;            ///< keep visibility across frames (vtkBlinnPhongVisibilityCache)
     size_t MaximumCacheBytes = 0; ///< the cache's budget
     long long MaximumBufferValues = 0; ///< > 0: a lower limit than GL_MAX_TEXTURE_BUFFER_SIZE
+    bool RasterPoints = true; ///< Fragment: shading points from the rasterizer, not primary rays
   };
 
   /// What the stage did this frame (the pass's counters).
@@ -75,6 +79,7 @@ public:
   {
     vtkShadingCore::RayCounts Rays;
     long long CachedPoints = 0; ///< shading points whose values came from the cache
+    long long RasterPoints = 0; ///< Fragment shading points found by the rasterizer
     int BVHBuilds = 0;          ///< 0 or 1
     double BVHBuildTime = 0.0;
     double RayTime = 0.0;
@@ -125,7 +130,8 @@ private:
   bool UpdateScene(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
     const Lighting& lighting, Counters& counters, vtkObject* owner);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
-  void TracePixels(vtkRenderer* renderer, Table* table, Counters& counters);
+  void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
+  bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16]);
   void TraceTriangles(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void TraceVertices(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void Put(const float* from, float* to);
@@ -143,6 +149,9 @@ private:
   std::vector<double> TracedOpacities; // of Traced (its occluders transmit 1 - a)
   std::vector<size_t> VertexBase;      // first point of each mesh in the Vertices table
   std::vector<int32_t> PixelLayers;    // Fragment: the opaque meshes, then each translucent one
+  vtkBlinnPhongPixelTriangles Raster;  // Fragment: the first layer's triangles per pixel
+  std::vector<uint32_t> PixelIds;      // this frame's, when Raster drew them
+  unsigned long long SceneStamp = 0;   // counts the ray service's scenes
   vtkBlinnPhongVisibilityCache Cache;
   const std::vector<float>* UploadData = nullptr; // what goes to the GPU this frame, its stamp
   unsigned long long UploadStamp = 0;

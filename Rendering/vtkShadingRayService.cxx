@@ -339,6 +339,14 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   const ShadePoint& sp, uint32_t point, long long& skipped, Emit&& emit)
 {
   const glm::dvec3 pLocal = sp.P - center;
+  // The point's error bound covers its own arithmetic, but Embree's float triangle test at a
+  // ray origin on the surface errs by about eps times the coordinates' magnitude in every
+  // direction: a surface with an exact float coordinate (a plane at local z = 0) has a zero
+  // bound along its normal, and its rays would start on it. The bound is made isotropic (its
+  // largest component in each) and at least 4 eps |p|inf.
+  const double floor = 4.0 * std::numeric_limits<float>::epsilon() *
+    std::max({ std::fabs(pLocal.x), std::fabs(pLocal.y), std::fabs(pLocal.z) });
+  const glm::dvec3 error(std::max({ floor, sp.Error.x, sp.Error.y, sp.Error.z }));
   auto send = [&](
                 const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot, float blocked)
   {
@@ -365,7 +373,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       }
       // Up to (just short of) a positional light; to infinity towards a directional one.
       const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
-      send(OffsetRayOrigin(pLocal, sp.Error, sp.Ng, l), l, tfar, static_cast<int>(li),
+      send(OffsetRayOrigin(pLocal, error, sp.Ng, l), l, tfar, static_cast<int>(li),
         static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)));
     }
   }
@@ -375,7 +383,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
     for (int s = 0; s < scene.AOSamples; ++s)
     {
       const glm::dvec3 w = hemisphere(s);
-      send(OffsetRayOrigin(pLocal, sp.Error, sp.Ng, w), w, aoDistance, -1, 1.0f);
+      send(OffsetRayOrigin(pLocal, error, sp.Ng, w), w, aoDistance, -1, 1.0f);
     }
   }
 }
@@ -606,6 +614,46 @@ ShadePoint RayService::FragmentShadePoint(
   sp.Error = InterpolationErrorBound(q, b);
   sp.Key = key;
   return sp;
+}
+
+PrimaryHit RayService::HitOnTriangle(
+  int32_t global, const glm::dvec3& origin, const glm::dvec3& direction) const
+{
+  const Internals& in = *this->Internal;
+  PrimaryHit hit;
+  if (global < 0 || static_cast<size_t>(global) >= in.TriMesh.size() ||
+    !std::isfinite(glm::dot(origin, origin)) || !std::isfinite(glm::dot(direction, direction)))
+  {
+    return hit;
+  }
+  const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[global]];
+  const glm::u32vec3 tri = m.Triangles[in.TriLocal[global]];
+  // Moeller-Trumbore in double, relative to the first corner.
+  const glm::dvec3 q0 = m.Points[tri.x] - in.Center;
+  const glm::dvec3 e1 = m.Points[tri.y] - in.Center - q0;
+  const glm::dvec3 e2 = m.Points[tri.z] - in.Center - q0;
+  const glm::dvec3 p = glm::cross(direction, e2);
+  const double det = glm::dot(e1, p);
+  double u = 1.0 / 3.0, v = 1.0 / 3.0;
+  if (det != 0.0 && std::isfinite(det))
+  {
+    const glm::dvec3 s = origin - in.Center - q0;
+    u = glm::dot(s, p) / det;
+    v = glm::dot(direction, glm::cross(s, e1)) / det;
+    if (!std::isfinite(u) || !std::isfinite(v))
+    {
+      u = v = 1.0 / 3.0;
+    }
+  }
+  double b[3] = { std::max(0.0, 1.0 - u - v), std::max(0.0, u), std::max(0.0, v) };
+  const double sum = b[0] + b[1] + b[2];
+  hit.Mesh = in.TriMesh[global];
+  hit.Triangle = static_cast<uint32_t>(in.TriLocal[global]);
+  for (int k = 0; k < 3; ++k)
+  {
+    hit.B[k] = b[k] / sum; // sum >= 1: at most one coordinate was clamped up from below 0
+  }
+  return hit;
 }
 
 namespace

@@ -152,6 +152,18 @@ public:
   ShadePoint FragmentShadePoint(const PrimaryHit& hit, const glm::dvec3& eye, uint64_t key) const;
   ///@}
 
+  /**
+   * The primary hit of a ray (world origin, unit direction) on triangle `global`, known to be
+   * the surface there (the rasterizer's triangle at a pixel): the barycentrics where the ray
+   * meets the triangle's plane, computed in double on the re-centred corners and clamped onto
+   * the triangle (a pixel centre a rounding error outside it). No Embree traversal, so the point
+   * FragmentShadePoint rebuilds from it has the same error bound as a traced hit. Mesh is -1 for
+   * an id out of range or a ray that is not finite; a ray in the triangle's plane gets its
+   * centroid.
+   */
+  PrimaryHit HitOnTriangle(
+    int32_t global, const glm::dvec3& origin, const glm::dvec3& direction) const;
+
   /// Which meshes a primary ray may hit (TracePrimary's `layer`; a mesh index: that mesh only).
   static constexpr int32_t AllMeshes = -1;
   static constexpr int32_t OpaqueMeshes = -2; ///< those with Opacity 1

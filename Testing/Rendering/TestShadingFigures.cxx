@@ -222,6 +222,16 @@ void CheckAgainstBaseline(vtkRenderWindow* win, const std::string& name)
   }
   EXPECT_LE(worst, 2) << name;
   EXPECT_LE(sum / (3.0 * da[0] * da[1]), 0.2) << name;
+  if (worst > 2 || sum / (3.0 * da[0] * da[1]) > 0.2)
+  {
+    // The image that failed, beside the test's other outputs, to compare with the baseline.
+    const std::string failed = std::string(VTKSHADING_TEST_OUTPUT_DIR) + "/" + name + ".png";
+    vtkNew<vtkPNGWriter> w;
+    w->SetFileName(failed.c_str());
+    w->SetInputConnection(grab->GetOutputPort());
+    w->Write();
+    std::printf("wrote %s\n", failed.c_str());
+  }
 }
 }
 

@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkBlinnPhongPixelTriangles.h"
+
+#include "vtkShadingRayService.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+#include "vtkType.h"
+#include "vtk_glew.h"
+
+namespace
+{
+// Each fragment writes its triangle's concatenated index + 1 as four bytes (k / 255 stored in an
+// 8-bit normalized channel reads back as k exactly).
+const char* const kVertexShader = R"(//VTK::System::Dec
+in vec3 vertexMC;
+uniform mat4 MCDCMatrix;
+void main()
+{
+  gl_Position = MCDCMatrix * vec4(vertexMC, 1.0);
+}
+)";
+const char* const kFragmentShader = R"(//VTK::System::Dec
+//VTK::Output::Dec
+uniform int firstTriangle;
+void main()
+{
+  uint id = uint(gl_PrimitiveID + firstTriangle) + 1u;
+  gl_FragData[0] = vec4(uvec4(id, id >> 8u, id >> 16u, id >> 24u) & uvec4(255u)) / 255.0;
+}
+)";
+
+// First concatenated triangle of mesh k and the one after its last.
+void Range(const vtkShadingCore::RayService& rays, int32_t k, int32_t& first, int32_t& end)
+{
+  const int32_t meshes = static_cast<int32_t>(rays.GetScene().Meshes.size());
+  first = rays.GetFirstTriangle(k);
+  end = k + 1 < meshes ? rays.GetFirstTriangle(k + 1) : rays.GetNumberOfTriangles();
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBlinnPhongPixelTriangles::vtkBlinnPhongPixelTriangles() = default;
+vtkBlinnPhongPixelTriangles::~vtkBlinnPhongPixelTriangles() = default;
+
+//------------------------------------------------------------------------------
+// The scene's triangles as float vertices re-centred on the ray service's centre, three per
+// triangle in the concatenated order (gl_PrimitiveID + the mesh's first triangle is the index).
+bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
+{
+  const auto& meshes = rays.GetScene().Meshes;
+  const glm::dvec3 center = rays.GetCenter();
+  std::vector<float> xyz(9 * static_cast<size_t>(rays.GetNumberOfTriangles()));
+  size_t at = 0;
+  for (int32_t k = 0; k < static_cast<int32_t>(meshes.size()); ++k)
+  {
+    int32_t first = 0, end = 0;
+    Range(rays, k, first, end);
+    for (int32_t g = first; g < end; ++g)
+    {
+      for (const uint32_t v : rays.TriangleVertices(g))
+      {
+        const glm::dvec3 p = meshes[k].Points[v] - center;
+        xyz[at++] = static_cast<float>(p.x);
+        xyz[at++] = static_cast<float>(p.y);
+        xyz[at++] = static_cast<float>(p.z);
+      }
+    }
+  }
+  if (!this->Vertices)
+  {
+    this->Vertices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->Vertices->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  if (xyz.empty() || !this->Vertices->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
+  {
+    return false;
+  }
+  ++this->Uploads;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
+  const vtkShadingCore::RayService& rays, unsigned long long scene,
+  const std::vector<int32_t>& meshes, const double worldToClip[16], int w, int h,
+  std::vector<uint32_t>& ids)
+{
+  if (!win || w <= 0 || h <= 0 || rays.GetNumberOfTriangles() <= 0)
+  {
+    return false;
+  }
+  if (this->Context != win)
+  {
+    this->ReleaseGraphicsResources(this->Context);
+    this->Context = win;
+  }
+  if (this->Scene != scene || !this->Vertices)
+  {
+    this->Scene = 0;
+    if (!this->Upload(rays))
+    {
+      return false;
+    }
+    this->Scene = scene;
+  }
+  vtkOpenGLState* state = win->GetState();
+  vtkShaderProgram* program =
+    win->GetShaderCache()->ReadyShaderProgram(kVertexShader, kFragmentShader, "");
+  if (!program)
+  {
+    return false;
+  }
+  // Model (re-centred) to clip: worldToClip * translate(centre), composed in double and handed
+  // to GL column-major.
+  const glm::dvec3 c = rays.GetCenter();
+  float mcdc[16];
+  for (int r = 0; r < 4; ++r)
+  {
+    const double* row = worldToClip + 4 * r;
+    const double t = row[0] * c.x + row[1] * c.y + row[2] * c.z + row[3];
+    const double m[4] = { row[0], row[1], row[2], t };
+    for (int col = 0; col < 4; ++col)
+    {
+      mcdc[4 * col + r] = static_cast<float>(m[col]);
+    }
+  }
+  program->SetUniformMatrix4x4("MCDCMatrix", mcdc);
+
+  state->PushFramebufferBindings();
+  if (!this->Target || this->Size[0] != w || this->Size[1] != h)
+  {
+    if (this->Target)
+    {
+      this->Target->ReleaseGraphicsResources(win);
+    }
+    this->Target = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Target->SetContext(win);
+    if (!this->Target->PopulateFramebuffer(w, h, true, 1, VTK_UNSIGNED_CHAR, true, 32, 0))
+    {
+      state->PopFramebufferBindings();
+      this->Target = nullptr;
+      return false;
+    }
+    this->Size[0] = w;
+    this->Size[1] = h;
+  }
+  this->Target->Bind();
+  this->Target->ActivateDrawBuffer(0);
+  this->Target->ActivateReadBuffer(0);
+  {
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglScissor scissor(state);
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+    state->vtkglViewport(0, 0, w, h);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LESS);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    state->vtkglClearDepth(1.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    if (!this->Array)
+    {
+      this->Array = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    }
+    this->Array->Bind();
+    this->Array->AddAttributeArray(
+      program, this->Vertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    for (const int32_t k : meshes)
+    {
+      int32_t first = 0, end = 0;
+      Range(rays, k, first, end);
+      if (end > first)
+      {
+        program->SetUniformi("firstTriangle", first);
+        glDrawArrays(GL_TRIANGLES, 3 * first, 3 * (end - first));
+      }
+    }
+    this->Array->Release();
+
+    this->Pixels.resize(4 * static_cast<size_t>(w) * h);
+    // (RGBA8 rows are 4-byte aligned: GL's default pack alignment fits.)
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, this->Pixels.data());
+  }
+  state->PopFramebufferBindings();
+  ids.resize(static_cast<size_t>(w) * h);
+  for (size_t p = 0; p < ids.size(); ++p)
+  {
+    const uint8_t* b = &this->Pixels[4 * p];
+    ids[p] = uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBlinnPhongPixelTriangles::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Target)
+  {
+    this->Target->ReleaseGraphicsResources(w);
+    this->Target = nullptr;
+  }
+  if (this->Array)
+  {
+    this->Array->ReleaseGraphicsResources();
+    this->Array = nullptr;
+  }
+  if (this->Vertices)
+  {
+    this->Vertices->ReleaseGraphicsResources();
+    this->Vertices = nullptr;
+  }
+  this->Scene = 0;
+  this->Size[0] = this->Size[1] = 0;
+  this->Context = nullptr;
+}

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkBlinnPhongVisibilityStage at Fragment: the pixels' shading points, from the rasterizer or
+// from primary rays (see vtkBlinnPhongVisibilityStage.h).
+#include "vtkBlinnPhongVisibilityBatch.h"
+#include "vtkBlinnPhongVisibilityStage.h"
+
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <atomic>
+#include <cmath>
+
+using vtkBlinnPhongVisibility::TraceInBlocks;
+using vtkBlinnPhongVisibility::VisibilityBatch;
+
+//------------------------------------------------------------------------------
+// Fragment: each pixel centre's ray (the inverse of the camera's composite projection, so
+// perspective, parallel and off-axis cameras all work), a row at a time; its surface point on the
+// triangle the rasterizer drew there (the first layer, `raster`) or at its primary hit (the
+// other layers, or every one without the rasterizer); then the visibility of each point. A table
+// traced for the same camera and viewport is reused whole.
+void vtkBlinnPhongVisibilityStage::TracePixels(
+  vtkRenderer* ren, Table* table, bool raster, Counters& counters)
+{
+  const vtkShadingCore::RayService& rays = *this->Rays;
+  vtkCamera* cam = ren->GetActiveCamera();
+  const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
+  const int w = this->Viewport[2], h = this->Viewport[3];
+  vtkNew<vtkMatrix4x4> inv;
+  inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
+    h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
+  const bool parallel = cam->GetParallelProjection() != 0;
+  std::vector<double> view(inv->GetData(), inv->GetData() + 16);
+  view.insert(view.end(), { eye.x, eye.y, eye.z, parallel ? 1.0 : 0.0 });
+  view.insert(view.end(), this->Viewport, this->Viewport + 4);
+  std::vector<float>& target = table ? table->Data : this->Values;
+  this->UploadData = &target;
+  if (table && table->Valid && table->ViewKey == view)
+  {
+    counters.CachedPoints += table->ValidPoints;
+    this->UploadStamp = table->Stamp;
+    return;
+  }
+  std::fill(target.begin(), target.end(), 1.0f);
+  const bool rasterized = raster && this->RasterLayer(ren, inv->GetData());
+  inv->Invert();
+  const size_t stride = static_cast<size_t>(this->Stride);
+  float* out = target.data();
+  std::atomic<long long> points(0), rasterPoints(0);
+  const vtkIdType layers = static_cast<vtkIdType>(this->PixelLayers.size());
+  counters.Rays += TraceInBlocks(rays, 0, h * layers,
+    [&](VisibilityBatch& batch, vtkIdType r0, vtkIdType r1)
+    {
+      std::vector<glm::dvec3> origins(w), directions(w);
+      std::vector<vtkShadingCore::PrimaryHit> hits(w);
+      std::vector<int> column(w);
+      for (vtkIdType r = r0; r < r1; ++r)
+      {
+        // Row j of layer r / h: the opaque meshes, or one translucent mesh.
+        const vtkIdType j = r % h, layer = r / h;
+        const uint32_t* ids = rasterized && layer == 0 ? &this->PixelIds[size_t(j) * w] : nullptr;
+        size_t n = 0;
+        for (int i = 0; i < w; ++i)
+        {
+          if (ids && ids[i] == 0)
+          {
+            continue; // the rasterizer found nothing there
+          }
+          const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
+          double pn[4] = { x, y, -1.0, 1.0 }, pf[4] = { x, y, 1.0, 1.0 }, a[4], b[4];
+          inv->MultiplyPoint(pn, a);
+          inv->MultiplyPoint(pf, b);
+          const glm::dvec3 na = glm::dvec3(a[0], a[1], a[2]) / a[3];
+          const glm::dvec3 d = glm::dvec3(b[0], b[1], b[2]) / b[3] - na;
+          const double len = glm::length(d);
+          if (!(len > 0.0) || !std::isfinite(len))
+          {
+            ++batch.Counts.Skipped;
+            continue;
+          }
+          origins[n] = parallel ? na : eye;
+          directions[n] = d / len;
+          column[n] = i;
+          ++n;
+        }
+        if (ids)
+        {
+          for (size_t k = 0; k < n; ++k)
+          {
+            hits[k] = rays.HitOnTriangle(
+              static_cast<int32_t>(ids[column[k]] - 1), origins[k], directions[k]);
+          }
+          rasterPoints += static_cast<long long>(n);
+        }
+        else
+        {
+          rays.TracePrimary(origins.data(), directions.data(), n, hits.data(), batch.Counts,
+            this->PixelLayers[layer]);
+        }
+        for (size_t k = 0; k < n; ++k)
+        {
+          if (hits[k].Mesh >= 0)
+          {
+            const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
+            const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
+            batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
+            ++points;
+          }
+        }
+      }
+    });
+  counters.RasterPoints += rasterPoints;
+  if (table)
+  {
+    table->Valid = true;
+    table->ViewKey = std::move(view);
+    table->ValidPoints = points;
+    table->Stamp = this->Cache.NextStamp();
+    this->UploadStamp = table->Stamp;
+  }
+  else
+  {
+    this->ValuesStamp = this->Cache.NextStamp();
+    this->UploadStamp = this->ValuesStamp;
+  }
+}
+
+//------------------------------------------------------------------------------
+// The first pixel layer's triangles from the rasterizer (PixelIds): the drawn meshes of that
+// layer (all, or the opaque ones; never the occluders, which are not drawn here).
+bool vtkBlinnPhongVisibilityStage::RasterLayer(vtkRenderer* ren, const double worldToClip[16])
+{
+  std::vector<int32_t> meshes;
+  for (size_t k = 0; k < this->Traced.size(); ++k)
+  {
+    if (this->PixelLayers[0] == vtkShadingCore::RayService::AllMeshes ||
+      this->TracedOpacities[k] >= 1.0)
+    {
+      meshes.push_back(static_cast<int32_t>(k));
+    }
+  }
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  return !meshes.empty() &&
+    this->Raster.Render(win, *this->Rays, this->SceneStamp, meshes, worldToClip,
+      this->Viewport[2], this->Viewport[3], this->PixelIds);
+}
