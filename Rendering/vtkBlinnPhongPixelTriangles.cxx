@@ -204,7 +204,8 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
   for (size_t p = 0; p < ids.size(); ++p)
   {
     const uint8_t* b = &this->Pixels[4 * p];
-    ids[p] = uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
+    ids[p] =
+      uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
   }
   return true;
 }

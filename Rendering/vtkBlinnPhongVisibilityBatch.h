@@ -70,7 +70,7 @@ private:
 // Runs body(batch, i0, i1) over [begin, end) with vtkSMPTools, a batch per task, and returns
 // the rays of all of them.
 template <typename Body>
- RayCounts TraceInBlocks(
+RayCounts TraceInBlocks(
   const vtkShadingCore::RayService& rays, vtkIdType begin, vtkIdType end, Body&& body)
 {
   SharedCounts total;

@@ -144,6 +144,6 @@ bool vtkBlinnPhongVisibilityStage::RasterLayer(vtkRenderer* ren, const double wo
   }
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   return !meshes.empty() &&
-    this->Raster.Render(win, *this->Rays, this->SceneStamp, meshes, worldToClip,
-      this->Viewport[2], this->Viewport[3], this->PixelIds);
+    this->Raster.Render(win, *this->Rays, this->SceneStamp, meshes, worldToClip, this->Viewport[2],
+      this->Viewport[3], this->PixelIds);
 }

@@ -349,3 +349,70 @@ TEST(ShadingReference, ZeroLengthInterpolatedNormalFallsBackToTheFace)
     r.Render(LookAt({ 0, 0, 4 }, dvec3(0.0)), 81, 81, ShadingFrequency::Fragment);
   EXPECT_TRUE(AllFinite(img));
 }
+
+// The rasterizer's triangle at a pixel, rebuilt on the CPU (RayService::HitOnTriangle): the same
+// triangle and barycentrics as the traced hit of the same ray (to float precision), near the
+// origin and 1e5 away from it; a ray just outside the triangle is clamped onto it; bad ids and
+// rays give no hit, a ray in the triangle's plane its centroid.
+TEST(ShadingReference, HitOnTriangleMatchesTheTracedHit)
+{
+  for (const double offset : { 0.0, 1e5 })
+  {
+    const dvec3 c(offset, -offset, 0.5 * offset);
+    ReferenceScene scene;
+    scene.Meshes.push_back(Square(2.0, c + dvec3(0, 0, -1)));
+    scene.Meshes.push_back(UVSphere(32, 16, 0.7, c));
+    RayService rays;
+    ASSERT_TRUE(rays.SetScene(scene));
+    const dvec3 eye = c + dvec3(0.3, -0.4, 5.0);
+    int checked = 0;
+    for (int j = 0; j < 24; ++j)
+    {
+      for (int i = 0; i < 24; ++i)
+      {
+        const dvec3 target = c + dvec3(-1.5 + 3.0 * i / 23.0, -1.5 + 3.0 * j / 23.0, 0.0);
+        const dvec3 d = glm::normalize(target - eye);
+        PrimaryHit traced;
+        RayCounts counts;
+        rays.TracePrimary(&eye, &d, 1, &traced, counts);
+        if (traced.Mesh < 0)
+        {
+          continue;
+        }
+        const int32_t global = rays.GetFirstTriangle(traced.Mesh) + int32_t(traced.Triangle);
+        const PrimaryHit h = rays.HitOnTriangle(global, eye, d);
+        ASSERT_EQ(h.Mesh, traced.Mesh);
+        ASSERT_EQ(h.Triangle, traced.Triangle);
+        for (int k = 0; k < 3; ++k)
+        {
+          EXPECT_NEAR(h.B[k], traced.B[k], 2e-5) << offset << " pixel " << i << "," << j;
+        }
+        const ShadePoint a = rays.FragmentShadePoint(h, eye, 1),
+                         b = rays.FragmentShadePoint(traced, eye, 1);
+        EXPECT_LT(glm::length(a.P - b.P), 1e-5);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 400);
+    // Triangle 0 of the square (corners 0, 1, 2) lies below its diagonal y = x; a ray through a
+    // point just above it is clamped onto triangle 0.
+    const dvec3 outside = c + dvec3(-1.0, -0.9, -1.0);
+    const dvec3 down(0.0, 0.0, -1.0);
+    const dvec3 from = outside + dvec3(0.0, 0.0, 3.0);
+    const PrimaryHit clamped = rays.HitOnTriangle(0, from, down);
+    ASSERT_EQ(clamped.Mesh, 0);
+    EXPECT_NEAR(clamped.B[0] + clamped.B[1] + clamped.B[2], 1.0, 1e-12);
+    for (double b : clamped.B)
+    {
+      EXPECT_GE(b, 0.0);
+    }
+    EXPECT_EQ(rays.HitOnTriangle(-1, from, down).Mesh, -1);
+    EXPECT_EQ(rays.HitOnTriangle(rays.GetNumberOfTriangles(), from, down).Mesh, -1);
+    const dvec3 nan(std::nan(""), 0.0, 0.0);
+    EXPECT_EQ(rays.HitOnTriangle(0, nan, down).Mesh, -1);
+    EXPECT_EQ(rays.HitOnTriangle(0, from, nan).Mesh, -1);
+    const PrimaryHit edgeOn = rays.HitOnTriangle(0, c + dvec3(-5.0, 0.0, -1.0), dvec3(1, 0, 0));
+    ASSERT_EQ(edgeOn.Mesh, 0);
+    EXPECT_NEAR(edgeOn.B[0], 1.0 / 3.0, 1e-12);
+  }
+}

@@ -263,6 +263,12 @@ TEST(Effects, NoAcneFarFromTheOrigin)
       const Image shadowed = scene.Render();
       EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
       EXPECT_EQ(scene.Pass->GetNumberOfSkippedRaysLastFrame(), 0);
+      if (f == vtkBlinnPhongPass::FRAGMENT)
+      {
+        // The pixels' points came from the rasterizer (RasterShadingPoints, the default).
+        EXPECT_EQ(scene.Pass->GetNumberOfPrimaryRaysLastFrame(), 0);
+        EXPECT_GT(scene.Pass->GetNumberOfRasterizedShadingPointsLastFrame(), 1000);
+      }
       long lit = 0;
       for (size_t k = 0; k < plain.RGBA.size(); k += 4)
       {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkBlinnPhongPass's visibility cache: no rays for what cannot change visibility, only the new
 // sides during an orbit, every cached image equal to a fresh render, bounded and released memory,
-// and the fallback when the visibility buffer exceeds the buffer-texture limit.
+// the fallback when the visibility buffer exceeds the buffer-texture limit, and Fragment shading
+// points from the rasterizer.
 #include "vtkBlinnPhongPassTestScene.h"
 #include "vtkShadingTestUtilities.h"
 
@@ -317,4 +318,71 @@ TEST(VisibilityCache, BufferOverTheLimitRendersWithoutShadows)
     pass->SetMaximumVisibilityBufferSize(0);
     EXPECT_LE(MaxDiff(c.S.Render(), shadowed), 1);
   }
+}
+
+// Fragment shading points from the rasterizer: the opaque scene casts no primary ray, finds the
+// points primary rays find (up to silhouette pixels) and renders the same image; an unchanged
+// frame draws nothing and casts nothing, a camera move draws again.
+TEST(VisibilityCache, FragmentPointsFromTheRasterizer)
+{
+  const int size = 120;
+  CacheScene raster{ Params(), size }, traced{ Params(), size };
+  raster.S.Pass->SetFrequencyToFragment();
+  traced.S.Pass->SetFrequencyToFragment();
+  traced.S.Pass->RasterShadingPointsOff();
+  const Image a = raster.S.Render(), b = traced.S.Render();
+  vtkBlinnPhongPass* pr = raster.S.Pass;
+  vtkBlinnPhongPass* pt = traced.S.Pass;
+  EXPECT_EQ(pr->GetNumberOfPrimaryRaysLastFrame(), 0);
+  EXPECT_EQ(pt->GetNumberOfPrimaryRaysLastFrame(), size * size);
+  EXPECT_EQ(pt->GetNumberOfRasterizedShadingPointsLastFrame(), 0);
+  // Every pixel the scene covers, as the primary rays find them (they differ at silhouettes).
+  long covered = 0;
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      covered += a.IsBackground(i, j) ? 0 : 1;
+    }
+  }
+  const long points = static_cast<long>(pr->GetNumberOfRasterizedShadingPointsLastFrame());
+  EXPECT_GT(covered, size * size / 4);
+  EXPECT_LE(std::abs(points - covered), covered / 100) << points << " points, " << covered;
+  const double shadowRays = static_cast<double>(pr->GetNumberOfShadowRaysLastFrame());
+  EXPECT_NEAR(shadowRays / static_cast<double>(pt->GetNumberOfShadowRaysLastFrame()), 1.0, 0.02);
+  long differing = 0;
+  const int most = MaxDiff(a, b, &differing);
+  EXPECT_LE(differing, size * size / 200) << "most " << most;
+
+  const Image again = raster.S.Render();
+  EXPECT_EQ(Rays(pr), 0);
+  EXPECT_EQ(pr->GetNumberOfRasterizedShadingPointsLastFrame(), 0);
+  EXPECT_EQ(again.RGBA, a.RGBA);
+  Params moved;
+  moved.Azimuth += 10.0;
+  raster.Apply(moved);
+  raster.S.Render();
+  EXPECT_GT(pr->GetNumberOfRasterizedShadingPointsLastFrame(), covered / 2);
+  EXPECT_EQ(pr->GetNumberOfPrimaryRaysLastFrame(), 0);
+}
+
+// With a translucent sphere, the opaque layer comes from the rasterizer (the sphere is not drawn
+// into it: the ground behind it gets its own points) and the sphere's own layer from primary
+// rays; the image equals the all-rays one.
+TEST(VisibilityCache, RasterPointsWithATranslucentMesh)
+{
+  const int size = 120;
+  Params p;
+  p.Opacity = 0.5;
+  CacheScene raster{ p, size }, traced{ p, size };
+  raster.S.Pass->SetFrequencyToFragment();
+  traced.S.Pass->SetFrequencyToFragment();
+  traced.S.Pass->RasterShadingPointsOff();
+  const Image a = raster.S.Render(), b = traced.S.Render();
+  EXPECT_EQ(raster.S.Pass->GetNumberOfPrimaryRaysLastFrame(), size * size);
+  EXPECT_EQ(traced.S.Pass->GetNumberOfPrimaryRaysLastFrame(), 2 * size * size);
+  EXPECT_GT(raster.S.Pass->GetNumberOfRasterizedShadingPointsLastFrame(), size * size / 4);
+  long differing = 0;
+  const int most = MaxDiff(a, b, &differing);
+  EXPECT_LE(differing, size * size / 200) << "most " << most;
 }
