@@ -47,6 +47,12 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   std::fill(target.begin(), target.end(), 1.0f);
   const bool rasterized = raster && this->RasterLayer(ren, inv->GetData());
   inv->Invert();
+  glm::dvec4 col[4]; // the columns of inv (VTK's matrices are row-major)
+  for (int c = 0; c < 4; ++c)
+  {
+    col[c] = glm::dvec4(
+      inv->GetElement(0, c), inv->GetElement(1, c), inv->GetElement(2, c), inv->GetElement(3, c));
+  }
   const size_t stride = static_cast<size_t>(this->Stride);
   float* out = target.data();
   std::atomic<long long> points(0), rasterPoints(0);
@@ -57,11 +63,16 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       std::vector<glm::dvec3> origins(w), directions(w);
       std::vector<vtkShadingCore::PrimaryHit> hits(w);
       std::vector<int> column(w);
+      long long found = 0; // this task's points (one atomic add per task, not per pixel)
       for (vtkIdType r = r0; r < r1; ++r)
       {
         // Row j of layer r / h: the opaque meshes, or one translucent mesh.
         const vtkIdType j = r % h, layer = r / h;
         const uint32_t* ids = rasterized && layer == 0 ? &this->PixelIds[size_t(j) * w] : nullptr;
+        // The row's near and far points are affine in x: inv (x, y, -+1, 1) = x c0 + base.
+        const double y = 2.0 * (j + 0.5) / h - 1.0;
+        const glm::dvec4 nearBase = y * col[1] - col[2] + col[3];
+        const glm::dvec4 farBase = y * col[1] + col[2] + col[3];
         size_t n = 0;
         for (int i = 0; i < w; ++i)
         {
@@ -69,12 +80,10 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
           {
             continue; // the rasterizer found nothing there
           }
-          const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
-          double pn[4] = { x, y, -1.0, 1.0 }, pf[4] = { x, y, 1.0, 1.0 }, a[4], b[4];
-          inv->MultiplyPoint(pn, a);
-          inv->MultiplyPoint(pf, b);
-          const glm::dvec3 na = glm::dvec3(a[0], a[1], a[2]) / a[3];
-          const glm::dvec3 d = glm::dvec3(b[0], b[1], b[2]) / b[3] - na;
+          const double x = 2.0 * (i + 0.5) / w - 1.0;
+          const glm::dvec4 a = x * col[0] + nearBase, b = x * col[0] + farBase;
+          const glm::dvec3 na = glm::dvec3(a) / a.w;
+          const glm::dvec3 d = glm::dvec3(b) / b.w - na;
           const double len = glm::length(d);
           if (!(len > 0.0) || !std::isfinite(len))
           {
@@ -107,10 +116,11 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
             const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
             const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
             batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
-            ++points;
+            ++found;
           }
         }
       }
+      points += found;
     });
   counters.RasterPoints += rasterPoints;
   if (table)

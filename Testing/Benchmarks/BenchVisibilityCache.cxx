@@ -15,7 +15,8 @@
  * spread, the rays per shadowed frame (median) and the cached points, and the load average (the
  * machine may be shared).
  *
- * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R]
+ * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ]
+ *   --only face|vertex|fragment: that frequency alone (e.g. to profile it).
  *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
@@ -59,6 +60,7 @@ std::string LoadAverage()
 struct Options
 {
   int W = 1920, H = 1080, Theta = 280, Rounds = 20, Runs = 3;
+  int Only = -1; // a frequency, or -1: all
 };
 
 // One window of the benchmark scene with its own pass (and so its own cache).
@@ -151,6 +153,18 @@ bool Parse(int argc, char** argv, Options& o)
     {
       o.Rounds = std::max(1, std::atoi(argv[++i]));
     }
+    else if (!std::strcmp(argv[i], "--only") && more)
+    {
+      const std::string f = argv[++i];
+      o.Only = f == "face" ? vtkBlinnPhongPass::FACE
+        : f == "vertex"    ? vtkBlinnPhongPass::VERTEX
+        : f == "fragment"  ? vtkBlinnPhongPass::FRAGMENT
+                           : -2;
+      if (o.Only == -2)
+      {
+        return false;
+      }
+    }
     else if (!std::strcmp(argv[i], "--runs") && more)
     {
       o.Runs = std::max(1, std::atoi(argv[++i]));
@@ -169,7 +183,8 @@ int main(int argc, char** argv)
   Options o;
   if (!Parse(argc, argv, o))
   {
-    std::fprintf(stderr, "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R]\n", argv[0]);
+    std::fprintf(
+      stderr, "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ]\n", argv[0]);
     return 2;
   }
   void* display = vtkshade::OpenDisplay(); // one X connection for all the windows
@@ -180,8 +195,12 @@ int main(int argc, char** argv)
   bool ok = true;
   for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
   {
+    if (o.Only >= 0 && f != o.Only)
+    {
+      continue;
+    }
     std::vector<double> shadowRatio, controlRatio;
-    std::vector<double> rays, cached;
+    std::vector<double> rays, cached, primary, rasterized, stage;
     for (int run = 0; run < o.Runs; ++run)
     {
       View plain(o, f, false), shadowed(o, f, true), control(o, f, false);
@@ -204,6 +223,10 @@ int main(int argc, char** argv)
           c.push_back(tc);
           rays.push_back(double(shadowed.Pass->GetNumberOfRaysLastFrame()));
           cached.push_back(double(shadowed.Pass->GetNumberOfCachedShadingPointsLastFrame()));
+          primary.push_back(double(shadowed.Pass->GetNumberOfPrimaryRaysLastFrame()));
+          rasterized.push_back(
+            double(shadowed.Pass->GetNumberOfRasterizedShadingPointsLastFrame()));
+          stage.push_back(1e3 * shadowed.Pass->GetLastRayTime());
         }
       }
       shadowRatio.push_back(Median(s) / Median(a));
@@ -223,9 +246,11 @@ int main(int argc, char** argv)
         std::to_string(*std::max_element(v.begin(), v.end())).substr(0, 5);
     };
     std::printf("%-8s shadows / no shadows: %.3f (runs %s); A/A control %.3f (runs %s); "
-                "rays per orbit frame %.0f (median), cached points %.0f\n",
+                "rays per orbit frame %.0f (median; %.0f primary), cached points %.0f, "
+                "rasterized points %.0f; visibility stage %.1f ms (median)\n",
       vtkBlinnPhongPass::GetFrequencyAsString(f), Median(shadowRatio), range(shadowRatio).c_str(),
-      Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(cached));
+      Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(primary),
+      Median(cached), Median(rasterized), Median(stage));
   }
   std::printf("load average at the end: %s\n", LoadAverage().c_str());
   vtkshade::CloseDisplay(display);
