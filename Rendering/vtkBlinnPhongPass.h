@@ -49,8 +49,9 @@
  *   fraction of n cosine-weighted hemisphere rays;
  * - both at the shading frequency, with the CPU reference renderer's code
  *   (vtkShadingCore::ReferenceRenderer): Face once per triangle at its centroid, Vertex once per
- *   vertex and side (n, -n) then interpolated, Fragment once per pixel (a primary ray through the
- *   pixel centre finds the point). The values go to the shaders as a float buffer texture.
+ *   vertex and side (n, -n) then interpolated, Fragment once per pixel (the point where the
+ *   pixel centre's ray meets the triangle the rasterizer drew there; see
+ *   SetRasterShadingPoints). The values go to the shaders as a float buffer texture.
  * - the Embree scene holds every visible lit surface actor whose input is a vtkPolyData (its
  *   actor matrix applied, re-centred in double before the float BVH) and is rebuilt only when an
  *   actor, its data (MTime), its matrix, its visibility or its opacity changes; the visibility
