@@ -16,7 +16,10 @@
  * machine may be shared).
  *
  * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ]
+ *                              [--no-raster]
  *   --only face|vertex|fragment: that frequency alone (e.g. to profile it).
+ *   --no-raster: Fragment points from CPU primary rays (SetRasterShadingPoints(0)), as before
+ *   the rasterizer gave them.
  *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
@@ -61,6 +64,7 @@ struct Options
 {
   int W = 1920, H = 1080, Theta = 280, Rounds = 20, Runs = 3;
   int Only = -1; // a frequency, or -1: all
+  bool Raster = true;
 };
 
 // One window of the benchmark scene with its own pass (and so its own cache).
@@ -72,6 +76,7 @@ struct View
 
   View(const Options& o, int frequency, bool shadows)
   {
+    this->Pass->SetRasterShadingPoints(o.Raster);
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(o.Theta);
     sphere->SetPhiResolution(o.Theta / 2);
@@ -165,6 +170,10 @@ bool Parse(int argc, char** argv, Options& o)
         return false;
       }
     }
+    else if (!std::strcmp(argv[i], "--no-raster"))
+    {
+      o.Raster = false;
+    }
     else if (!std::strcmp(argv[i], "--runs") && more)
     {
       o.Runs = std::max(1, std::atoi(argv[++i]));
@@ -183,8 +192,10 @@ int main(int argc, char** argv)
   Options o;
   if (!Parse(argc, argv, o))
   {
-    std::fprintf(
-      stderr, "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ] "
+      "[--no-raster]\n",
+      argv[0]);
     return 2;
   }
   void* display = vtkshade::OpenDisplay(); // one X connection for all the windows
