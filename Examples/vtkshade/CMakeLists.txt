@@ -203,6 +203,10 @@ vtkshade_fail(GarbageOBJ STDERR "garbage.obj" ARGS "${_dir}/garbage.obj" -o "${_
 vtkshade_fail(GarbageVTP STDERR "garbage.vtp" ARGS "${_dir}/garbage.vtp" -o "${_dir}/x.png")
 vtkshade_fail(GarbageVTK STDERR "garbage.vtk" ARGS "${_dir}/garbage.vtk" -o "${_dir}/x.png")
 vtkshade_fail(GarbageGLTF STDERR "garbage.gltf" ARGS "${_dir}/garbage.gltf" -o "${_dir}/x.png")
+vtkshade_fail(ThrowingGLTF STDERR "throwing.gltf': the reader failed: .*requires objectValue"
+  ARGS "${_dir}/throwing.gltf" -o "${_dir}/x.png")
+vtkshade_fail(CrashingGLTF STDERR "crashing.gltf': the reader crashed"
+  ARGS "${_dir}/crashing.gltf" -o "${_dir}/x.png")
 # Issue 16: data sets that a reader returns with inconsistent counts or ids out of range are
 # rejected before any VTK filter touches them; control bytes in a file name are escaped.
 vtkshade_fail(BadPolygonCount STDERR "badcount.vtk': (polygon 1 has the point id .*, out of range|the reader crashed)"

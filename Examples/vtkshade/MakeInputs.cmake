@@ -93,6 +93,11 @@ file(WRITE "${DIR}/garbage.obj" "hello world\nthis is not an OBJ file\n")
 file(WRITE "${DIR}/garbage.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\">\n<broken")
 file(WRITE "${DIR}/garbage.vtk" "not a legacy VTK file\n")
 file(WRITE "${DIR}/garbage.gltf" "{ \"asset\": not json")
+# Valid JSON that vtkGLTFDocumentLoader mishandles: jsoncpp throws from a node that is not an
+# object (std::terminate unless caught), and an attributes value that is not an object crashes it.
+file(WRITE "${DIR}/throwing.gltf" "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[5]}")
+file(WRITE "${DIR}/crashing.gltf"
+  "{\"asset\":{\"version\":\"2.0\"},\"meshes\":[{\"primitives\":[{\"attributes\":5}]}]}")
 file(WRITE "${DIR}/mesh.xyz" "1 2 3\n")
 # All points the same: faces, but no extent.
 file(WRITE "${DIR}/flat.obj" "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n")

@@ -37,6 +37,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <iostream>
 #include <limits>
 #include <vector>
@@ -319,7 +320,17 @@ vtkSmartPointer<vtkPolyData> Load(const std::string& path, CapturingOutputWindow
 {
   CheckFile(path);
   const std::string ext = Extension(path);
-  vtkSmartPointer<vtkDataObject> data = ReadData(path, ext, log);
+  vtkSmartPointer<vtkDataObject> data;
+  try
+  {
+    data = ReadData(path, ext, log);
+  }
+  catch (const std::exception& e)
+  {
+    // A library under a reader throws (jsoncpp under vtkGLTFReader on malformed JSON, std::
+    // bad_alloc): one error line, not std::terminate.
+    Fail("cannot read '" + path + "': the reader failed: " + e.what());
+  }
   return SurfaceOf(data, "cannot read '" + path + "'", log);
 }
 
