@@ -321,8 +321,7 @@ void vtkBlinnPhongVisibilityStage::TraceTriangles(
     {
       for (vtkIdType t = t0; t < t1; ++t)
       {
-        const ShadePoint f = rays.FaceShadePoint(static_cast<int32_t>(t), eye);
-        back[t - first] = glm::dot(f.N, f.Ng) < 0.0 ? 1 : 0;
+        back[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 1 : 0;
       }
     });
   std::vector<int32_t> missing;
@@ -375,17 +374,28 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
   const vtkIdType npts = this->Traced[mesh].Data->GetNumberOfPoints();
   std::vector<unsigned char> sides(static_cast<size_t>(npts), 0);
   std::vector<glm::dvec3> fallback(static_cast<size_t>(npts), glm::dvec3(0.0, 0.0, 1.0));
+  // Which side of each triangle faces the eye (in parallel), then the sides of its vertices.
+  std::vector<unsigned char> away(static_cast<size_t>(last - first));
+  vtkSMPTools::For(first, last,
+    [&](vtkIdType t0, vtkIdType t1)
+    {
+      for (vtkIdType t = t0; t < t1; ++t)
+      {
+        away[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 1 : 0;
+      }
+    });
+  const std::vector<vtkShadingCore::ReferenceMesh>& meshes = rays.GetScene().Meshes;
   for (int32_t t = first; t < last; ++t)
   {
-    const ShadePoint f = rays.FaceShadePoint(t, eye);
-    const bool back = glm::dot(f.N, f.Ng) < 0.0;
     for (uint32_t v : rays.TriangleVertices(t))
     {
       if (sides[v] == 0)
       {
-        fallback[v] = f.Ng;
+        const auto& m = meshes[mesh];
+        const std::array<uint32_t, 3> c = rays.TriangleVertices(t);
+        fallback[v] = vtkShadingCore::FaceNormal(m, glm::u32vec3(c[0], c[1], c[2]));
       }
-      sides[v] |= back ? 2 : 1;
+      sides[v] |= away[t - first] ? 2 : 1;
     }
   }
   float* base = this->Values.data() + this->Layouts[mesh].Offset;

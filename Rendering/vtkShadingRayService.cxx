@@ -575,6 +575,16 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   return sp;
 }
 
+bool RayService::FacesAway(int32_t global, const glm::dvec3& eye) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[global]];
+  const glm::u32vec3 tri = m.Triangles[in.TriLocal[global]];
+  const glm::dvec3 p = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
+  const glm::dvec3 fn = FaceNormal(m, tri);
+  return glm::dot(fn, eye - p) < 0.0; // TowardEye's test
+}
+
 ShadePoint RayService::VertexShadePoint(
   int32_t mesh, uint32_t vertex, bool back, const glm::dvec3& fallback) const
 {

@@ -152,6 +152,10 @@ public:
   ShadePoint FragmentShadePoint(const PrimaryHit& hit, const glm::dvec3& eye, uint64_t key) const;
   ///@}
 
+  /// Whether `eye` sees triangle `global`'s back at its centroid: FaceShadePoint(global, eye)'s
+  /// N is then -Ng (the same arithmetic, without building the point; for per-frame side tests).
+  bool FacesAway(int32_t global, const glm::dvec3& eye) const;
+
   /**
    * The primary hit of a ray (world origin, unit direction) on triangle `global`, known to be
    * the surface there (the rasterizer's triangle at a pixel): the barycentrics where the ray
