@@ -12,6 +12,8 @@ add_library(vtkShadingRenderingCore STATIC
   vtkShadingSampling.h
   vtkShadingRayService.h
   vtkShadingRayService.cxx
+  vtkShadingRayServiceInternals.h
+  vtkShadingRayServicePoints.cxx
   vtkShadingPrimaryLayer.h
   vtkShadingPrimaryLayer.cxx
   vtkShadingTransmission.h

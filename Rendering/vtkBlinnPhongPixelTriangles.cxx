@@ -42,6 +42,22 @@ void Range(const vtkShadingCore::RayService& rays, int32_t k, int32_t& first, in
   first = rays.GetFirstTriangle(k);
   end = k + 1 < meshes ? rays.GetFirstTriangle(k + 1) : rays.GetNumberOfTriangles();
 }
+
+// Model (re-centred on `c`) to clip: worldToClip * translate(c), composed in double and written
+// column-major for GL.
+void ModelToClip(const double worldToClip[16], const glm::dvec3& c, float mcdc[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    const double* row = worldToClip + 4 * r;
+    const double t = row[0] * c.x + row[1] * c.y + row[2] * c.z + row[3];
+    const double m[4] = { row[0], row[1], row[2], t };
+    for (int col = 0; col < 4; ++col)
+    {
+      mcdc[4 * col + r] = static_cast<float>(m[col]);
+    }
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -116,20 +132,8 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
   {
     return false;
   }
-  // Model (re-centred) to clip: worldToClip * translate(centre), composed in double and handed
-  // to GL column-major.
-  const glm::dvec3 c = rays.GetCenter();
   float mcdc[16];
-  for (int r = 0; r < 4; ++r)
-  {
-    const double* row = worldToClip + 4 * r;
-    const double t = row[0] * c.x + row[1] * c.y + row[2] * c.z + row[3];
-    const double m[4] = { row[0], row[1], row[2], t };
-    for (int col = 0; col < 4; ++col)
-    {
-      mcdc[4 * col + r] = static_cast<float>(m[col]);
-    }
-  }
+  ModelToClip(worldToClip, rays.GetCenter(), mcdc);
   program->SetUniformMatrix4x4("MCDCMatrix", mcdc);
 
   state->PushFramebufferBindings();

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkShadingRayServiceInternals.h
+ * @brief  The ray service's state (Embree device and scene, the re-centred scene, the
+ *         concatenated triangle list), shared by its source files. Private to the core.
+ */
+#ifndef vtkShadingRayServiceInternals_h
+#define vtkShadingRayServiceInternals_h
+
+#include "vtkShadingRayService.h"
+#include "vtkShadingTestHooks.h"
+
+#include <embree3/rtcore.h>
+
+#include <string>
+#include <vector>
+
+namespace vtkShadingCore
+{
+
+struct RayService::Internals
+{
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+  ReferenceScene Data;
+  ErrorHandler OnError;
+  glm::dvec3 Center{ 0.0 };
+  double Diagonal = 1.0;
+  // Concatenated triangles: mesh index and triangle index within the mesh.
+  std::vector<int32_t> TriMesh;
+  std::vector<int32_t> TriLocal;
+  std::vector<int32_t> TriFirst; // first concatenated triangle of each mesh
+  std::vector<float> Opacity;    // of each mesh (geometry id), clamped to [0, 1]
+  bool Transmission = false;     // some mesh has Opacity < 1
+  bool FilterSupported = true;   // this Embree calls filter functions
+
+  void Report(const std::string& message) const
+  {
+    if (this->OnError)
+    {
+      this->OnError(message);
+    }
+  }
+  void ReleaseScene()
+  {
+    if (this->Scene)
+    {
+      rtcReleaseScene(this->Scene);
+      this->Scene = nullptr;
+      --TestHooks::LiveEmbreeScenes();
+    }
+  }
+  ~Internals()
+  {
+    this->ReleaseScene();
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+      --TestHooks::LiveEmbreeDevices();
+    }
+  }
+  bool EnsureDevice();
+  void Recentre(const ReferenceScene& scene);
+  void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
+  double AODistance() const
+  {
+    return this->Data.AODistance > 0.0 ? this->Data.AODistance : 0.1 * this->Diagonal;
+  }
+};
+
+} // namespace vtkShadingCore
+
+#endif
