@@ -35,14 +35,6 @@ void main()
 }
 )";
 
-// First concatenated triangle of mesh k and the one after its last.
-void Range(const vtkShadingCore::RayService& rays, int32_t k, int32_t& first, int32_t& end)
-{
-  const int32_t meshes = static_cast<int32_t>(rays.GetScene().Meshes.size());
-  first = rays.GetFirstTriangle(k);
-  end = k + 1 < meshes ? rays.GetFirstTriangle(k + 1) : rays.GetNumberOfTriangles();
-}
-
 // Model (re-centred on `c`) to clip: worldToClip * translate(c), composed in double and written
 // column-major for GL.
 void ModelToClip(const double worldToClip[16], const glm::dvec3& c, float mcdc[16])
@@ -75,8 +67,7 @@ bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
   size_t at = 0;
   for (int32_t k = 0; k < static_cast<int32_t>(meshes.size()); ++k)
   {
-    int32_t first = 0, end = 0;
-    Range(rays, k, first, end);
+    const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
     for (int32_t g = first; g < end; ++g)
     {
       for (const uint32_t v : rays.TriangleVertices(g))
@@ -97,7 +88,6 @@ bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
   {
     return false;
   }
-  ++this->Uploads;
   return true;
 }
 
@@ -189,8 +179,7 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
       program, this->Vertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
     for (const int32_t k : meshes)
     {
-      int32_t first = 0, end = 0;
-      Range(rays, k, first, end);
+      const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
       if (end > first)
       {
         program->SetUniformi("firstTriangle", first);

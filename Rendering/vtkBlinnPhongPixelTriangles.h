@@ -54,9 +54,6 @@ public:
     unsigned long long scene, const std::vector<int32_t>& meshes, const double worldToClip[16],
     int w, int h, std::vector<uint32_t>& ids);
 
-  /// Times the vertices were uploaded (once per scene).
-  int GetNumberOfUploads() const { return this->Uploads; }
-
   void ReleaseGraphicsResources(vtkWindow* w);
 
 private:
@@ -68,7 +65,6 @@ private:
   vtkOpenGLRenderWindow* Context = nullptr;
   unsigned long long Scene = 0; // the scene whose vertices are uploaded (0: none)
   int Size[2] = { 0, 0 };
-  int Uploads = 0;
   std::vector<uint8_t> Pixels;
 };
 

@@ -154,7 +154,8 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
         b.Vertex = l.Kind == Layout::Vertex;
         b.Offset = l.Offset;
         b.Points = static_cast<int>(b.Data->GetNumberOfPoints());
-        b.Triangles = this->LastTriangle(k) - this->Rays->GetFirstTriangle(int32_t(k));
+        b.Triangles =
+          this->Rays->GetEndTriangle(int32_t(k)) - this->Rays->GetFirstTriangle(int32_t(k));
         b.StripOffset = l.StripOffset;
         this->Composite.Add(key, b);
         continue;
@@ -214,7 +215,6 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   vtkShadingScene::ReferenceMeshes(sources, scene.Meshes);
   vtkShadingScene::AppendOccluders(this->Occluders, scene.Meshes);
   this->TracedOccluders = this->Occluders ? this->Occluders->GetMTime() : 0;
-  this->SceneMeshes = scene.Meshes.size();
   this->Traced = sources;
   this->TracedOpacities = this->Opacities;
   if (!this->Rays)
@@ -235,13 +235,6 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   counters.BVHBuildTime = Seconds(t0);
   ++this->SceneStamp;
   return true;
-}
-
-//------------------------------------------------------------------------------
-int32_t vtkBlinnPhongVisibilityStage::LastTriangle(size_t mesh) const
-{
-  return mesh + 1 < this->SceneMeshes ? this->Rays->GetFirstTriangle(int32_t(mesh + 1))
-                                      : this->Rays->GetNumberOfTriangles();
 }
 
 //------------------------------------------------------------------------------
@@ -285,7 +278,8 @@ size_t vtkBlinnPhongVisibilityStage::LayOut(vtkRenderer* ren, const vtkBlinnPhon
       plan.Frequency == ShadingFrequency::Vertex && normals ? Layout::Vertex : Layout::Triangle;
     l.Offset = static_cast<int>(values);
     l.StripOffset = static_cast<int>(this->Traced[k].PolygonTriangles);
-    const int32_t tris = this->LastTriangle(k) - this->Rays->GetFirstTriangle(int32_t(k));
+    const int32_t tris =
+      this->Rays->GetEndTriangle(int32_t(k)) - this->Rays->GetFirstTriangle(int32_t(k));
     values +=
       stride * (l.Kind == Layout::Vertex ? 2 * size_t(pd->GetNumberOfPoints()) : size_t(tris));
   }
@@ -312,7 +306,7 @@ void vtkBlinnPhongVisibilityStage::TraceTriangles(
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
-  const int32_t last = this->LastTriangle(mesh);
+  const int32_t last = rays.GetEndTriangle(static_cast<int32_t>(mesh));
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
   std::vector<unsigned char> back(static_cast<size_t>(last - first));
@@ -370,7 +364,7 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
-  const int32_t last = this->LastTriangle(mesh);
+  const int32_t last = rays.GetEndTriangle(static_cast<int32_t>(mesh));
   const vtkIdType npts = this->Traced[mesh].Data->GetNumberOfPoints();
   std::vector<unsigned char> sides(static_cast<size_t>(npts), 0);
   std::vector<glm::dvec3> fallback(static_cast<size_t>(npts), glm::dvec3(0.0, 0.0, 1.0));

@@ -136,7 +136,6 @@ private:
   void TraceVertices(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void Put(const float* from, float* to);
   bool Upload(vtkRenderer* renderer, long long limit, vtkObject* owner);
-  int32_t LastTriangle(size_t mesh) const;
 
   std::unique_ptr<vtkShadingCore::RayService> Rays;
   std::vector<vtkShadingScene::SceneMesh> Traced;
@@ -163,7 +162,6 @@ private:
   vtkBlinnPhongCompositeLayout Composite; // where composite blocks are found at Face, Vertex
   vtkSmartPointer<vtkPolyData> Occluders;
   vtkMTimeType TracedOccluders = 0; // the occluders' MTime in the scene (0: none)
-  size_t SceneMeshes = 0;           // meshes in the ray service's scene (Traced, then occluders)
 };
 
 #endif

@@ -477,6 +477,13 @@ int32_t RayService::GetFirstTriangle(int32_t mesh) const
   return this->Internal->TriFirst[mesh];
 }
 
+int32_t RayService::GetEndTriangle(int32_t mesh) const
+{
+  const Internals& in = *this->Internal;
+  return static_cast<size_t>(mesh) + 1 < in.TriFirst.size() ? in.TriFirst[mesh + 1]
+                                                            : this->GetNumberOfTriangles();
+}
+
 std::array<uint32_t, 3> RayService::TriangleVertices(int32_t global) const
 {
   const Internals& in = *this->Internal;

@@ -219,6 +219,7 @@ public:
   /// its mesh). (Shading points' AO keys come from their positions: PositionKey.)
   int32_t GetNumberOfTriangles() const;
   int32_t GetFirstTriangle(int32_t mesh) const;
+  int32_t GetEndTriangle(int32_t mesh) const; ///< one past the mesh's last triangle
   std::array<uint32_t, 3> TriangleVertices(int32_t global) const;
 
 private:
