@@ -8,7 +8,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkInformation.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -20,14 +19,10 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <mutex>
 
-using vtkShadingCore::RayCounts;
-using vtkShadingCore::ShadePoint;
 using vtkShadingCore::ShadingFrequency;
 using Clock = std::chrono::steady_clock;
 
@@ -378,15 +373,14 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
         away[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 1 : 0;
       }
     });
-  const std::vector<vtkShadingCore::ReferenceMesh>& meshes = rays.GetScene().Meshes;
+  const vtkShadingCore::ReferenceMesh& m = rays.GetScene().Meshes[mesh];
   for (int32_t t = first; t < last; ++t)
   {
-    for (uint32_t v : rays.TriangleVertices(t))
+    const std::array<uint32_t, 3> c = rays.TriangleVertices(t);
+    for (uint32_t v : c)
     {
       if (sides[v] == 0)
       {
-        const auto& m = meshes[mesh];
-        const std::array<uint32_t, 3> c = rays.TriangleVertices(t);
         fallback[v] = vtkShadingCore::FaceNormal(m, glm::u32vec3(c[0], c[1], c[2]));
       }
       sides[v] |= away[t - first] ? 2 : 1;

@@ -135,13 +135,13 @@ PrimaryHit RayService::HitOnTriangle(
       u = v = 1.0 / 3.0;
     }
   }
-  double b[3] = { std::max(0.0, 1.0 - u - v), std::max(0.0, u), std::max(0.0, v) };
+  const double b[3] = { std::max(0.0, 1.0 - u - v), std::max(0.0, u), std::max(0.0, v) };
   const double sum = b[0] + b[1] + b[2];
   hit.Mesh = in.TriMesh[global];
   hit.Triangle = static_cast<uint32_t>(in.TriLocal[global]);
   for (int k = 0; k < 3; ++k)
   {
-    hit.B[k] = b[k] / sum; // sum >= 1: at most one coordinate was clamped up from below 0
+    hit.B[k] = b[k] / sum; // sum >= 1: the clamping only raised coordinates
   }
   return hit;
 }
