@@ -14,6 +14,9 @@ add_library(vtkShadingRenderingCore STATIC
   vtkShadingRayService.cxx
   vtkShadingRayServiceInternals.h
   vtkShadingRayServicePoints.cxx
+  vtkShadingRayServiceCulling.cxx
+  vtkShadingShadowCulling.h
+  vtkShadingShadowCulling.cxx
   vtkShadingPrimaryLayer.h
   vtkShadingPrimaryLayer.cxx
   vtkShadingTransmission.h

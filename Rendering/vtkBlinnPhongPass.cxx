@@ -92,6 +92,10 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
   os << indent << "RasterShadingPoints: " << this->RasterShadingPoints << " ("
      << this->NumberOfRasterizedShadingPointsLastFrame << " last frame)\n";
+  os << indent << "ShadowCulling: " << this->ShadowCulling << " (" << this->NumberOfShadowCullings
+     << " classifications, " << this->NumberOfCulledShadowRaysLastFrame
+     << " rays culled last frame, " << this->Internal->Visibility.GetShadowCullingMemory()
+     << " bytes)\n";
   os << indent << "MaximumShaderPrograms: " << this->MaximumShaderPrograms << " ("
      << this->GetNumberOfShaderProgramsReleased() << " released)\n";
   os << indent << "ShaderVariantKey: " << this->Internal->VariantKey << "\n";
@@ -399,6 +403,7 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   options.MaximumCacheBytes = static_cast<size_t>(this->MaximumCacheMemory);
   options.MaximumBufferValues = this->MaximumVisibilityBufferSize;
   options.RasterPoints = this->RasterShadingPoints != 0;
+  options.CullShadows = this->ShadowCulling != 0;
   const vtkBlinnPhongVisibilityStage::Counters c =
     in.Visibility.Trace(ren, in.Plan, lighting, options, this);
   this->NumberOfCachedShadingPointsLastFrame = c.CachedPoints;
@@ -411,6 +416,9 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   this->NumberOfAmbientOcclusionRaysLastFrame = c.Rays.AO;
   this->NumberOfSkippedRaysLastFrame = c.Rays.Skipped;
   this->NumberOfRaysLastFrame = c.Rays.Total();
+  this->NumberOfShadowCullings += c.ShadowCullings;
+  this->LastShadowCullingTime = c.ShadowCullingTime;
+  this->NumberOfCulledShadowRaysLastFrame = c.Rays.Culled;
 }
 
 //------------------------------------------------------------------------------

@@ -259,6 +259,28 @@ public:
 
   ///@{
   /**
+   * Shadow culling (on by default): for each triangle and each light that casts shadows, a
+   * conservative test on the CPU (a separating axis between every other triangle and the volume
+   * the triangle's shadow rays sweep towards the light, with margins above any ray offset and
+   * float rounding) proves, where it can, that no ray from that triangle to that light can be
+   * blocked. Those rays are not cast (their visibility is exactly the 1 they would have found)
+   * and, at Fragment without AO, a pixel on a triangle every such light reaches needs no shading
+   * point at all. The classification depends only on the geometry and the lights' positions,
+   * directions and shadow casting: a camera orbit keeps it (NumberOfShadowCullings counts the
+   * classifications, LastShadowCullingTime is the last one's seconds, 0 when kept).
+   * NumberOfCulledShadowRaysLastFrame counts the rays not cast; NumberOfShadowRaysLastFrame still
+   * counts only rays actually cast. Images are identical with it on or off (tested).
+   */
+  vtkSetMacro(ShadowCulling, vtkTypeBool);
+  vtkGetMacro(ShadowCulling, vtkTypeBool);
+  vtkBooleanMacro(ShadowCulling, vtkTypeBool);
+  vtkGetMacro(NumberOfShadowCullings, vtkIdType);
+  vtkGetMacro(LastShadowCullingTime, double);
+  vtkGetMacro(NumberOfCulledShadowRaysLastFrame, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * A budget of compiled shader programs of this pass's rewrites (default 64; it must be >= 1).
    * Every scene plan is a shader variant, and VTK's shader cache keeps every program it compiled
    * until the window's ReleaseGraphicsResources (about 0.4 MB each on llvmpipe): after each
@@ -366,6 +388,10 @@ protected:
   vtkIdType NumberOfCachedShadingPointsLastFrame = 0;
   vtkTypeBool RasterShadingPoints = 1;
   vtkIdType NumberOfRasterizedShadingPointsLastFrame = 0;
+  vtkTypeBool ShadowCulling = 1;
+  vtkIdType NumberOfShadowCullings = 0;
+  double LastShadowCullingTime = 0.0;
+  vtkIdType NumberOfCulledShadowRaysLastFrame = 0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;

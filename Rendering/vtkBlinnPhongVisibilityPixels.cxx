@@ -55,7 +55,10 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   }
   const size_t stride = static_cast<size_t>(this->Stride);
   float* out = target.data();
-  std::atomic<long long> points(0), rasterPoints(0);
+  std::atomic<long long> points(0), rasterPoints(0), shadowFree(0);
+  // Without AO, a pixel on a triangle no shadow can reach (shadow culling) keeps its 1s: no
+  // point is rebuilt there.
+  const bool shadowsOnly = !(rays.GetScene().AOSamples > 0 && rays.GetScene().Terms.Ambient);
   const vtkIdType layers = static_cast<vtkIdType>(this->PixelLayers.size());
   counters.Rays += TraceInBlocks(rays, 0, h * layers,
     [&](VisibilityBatch& batch, vtkIdType r0, vtkIdType r1)
@@ -63,7 +66,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       std::vector<glm::dvec3> origins(w), directions(w);
       std::vector<vtkShadingCore::PrimaryHit> hits(w);
       std::vector<int> column(w);
-      long long found = 0; // this task's points (one atomic add per task, not per pixel)
+      long long found = 0, unshadowed = 0; // this task's points (one atomic add per task)
       for (vtkIdType r = r0; r < r1; ++r)
       {
         // Row j of layer r / h: the opaque meshes, or one translucent mesh.
@@ -79,6 +82,11 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
           if (ids && ids[i] == 0)
           {
             continue; // the rasterizer found nothing there
+          }
+          if (ids && shadowsOnly && rays.IsShadowFree(static_cast<int32_t>(ids[i] - 1)))
+          {
+            ++unshadowed;
+            continue;
           }
           const double x = 2.0 * (i + 0.5) / w - 1.0;
           const glm::dvec4 a = x * col[0] + nearBase, b = x * col[0] + farBase;
@@ -103,6 +111,10 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
               static_cast<int32_t>(ids[column[k]] - 1), origins[k], directions[k]);
           }
           rasterPoints += static_cast<long long>(n);
+          rasterPoints += unshadowed;
+          shadowFree += unshadowed;
+          found += unshadowed;
+          unshadowed = 0;
         }
         else
         {
@@ -123,6 +135,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       points += found;
     });
   counters.RasterPoints += rasterPoints;
+  counters.ShadowFreePoints += shadowFree;
   if (table)
   {
     table->Valid = true;

@@ -86,6 +86,7 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   {
     return counters;
   }
+  this->CullShadows(options.CullShadows, counters);
   const auto t0 = Clock::now();
   const size_t values = this->LayOut(ren, plan);
   if (values > static_cast<size_t>(std::numeric_limits<int>::max()))
@@ -230,6 +231,27 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   counters.BVHBuildTime = Seconds(t0);
   ++this->SceneStamp;
   return true;
+}
+
+//------------------------------------------------------------------------------
+// Shadow culling: the (triangle, light) pairs no ray of which can be blocked, classified in
+// parallel when the geometry or the lights' geometry changed (else kept), or forgotten when off.
+void vtkBlinnPhongVisibilityStage::CullShadows(bool enabled, Counters& counters)
+{
+  vtkShadingCore::RayService& rays = *this->Rays;
+  if (!enabled)
+  {
+    rays.ReleaseShadowCulling();
+    return;
+  }
+  const auto t0 = Clock::now();
+  if (rays.PrepareShadowCulling())
+  {
+    vtkSMPTools::For(0, rays.GetNumberOfTriangles(), [&](vtkIdType b, vtkIdType e)
+      { rays.CullShadows(static_cast<int32_t>(b), static_cast<int32_t>(e)); });
+    counters.ShadowCullings = 1;
+    counters.ShadowCullingTime = Seconds(t0);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -511,6 +533,10 @@ void vtkBlinnPhongVisibilityStage::ReleaseCache()
 {
   this->Cache.Clear();
   this->Texture.Forget();
+  if (this->Rays)
+  {
+    this->Rays->ReleaseShadowCulling();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -72,6 +72,7 @@ public:
     size_t MaximumCacheBytes = 0; ///< the cache's budget
     long long MaximumBufferValues = 0; ///< > 0: a lower limit than GL_MAX_TEXTURE_BUFFER_SIZE
     bool RasterPoints = true; ///< Fragment: shading points from the rasterizer, not primary rays
+    bool CullShadows = true;  ///< cast no shadow ray that shadow culling proves unblocked
   };
 
   /// What the stage did this frame (the pass's counters).
@@ -81,6 +82,9 @@ public:
     long long CachedPoints = 0; ///< shading points whose values came from the cache
     long long RasterPoints = 0; ///< Fragment shading points found by the rasterizer
     int BVHBuilds = 0;          ///< 0 or 1
+    int ShadowCullings = 0;     ///< 0 or 1: the (triangle, light) pairs were classified anew
+    double ShadowCullingTime = 0.0;
+    long long ShadowFreePoints = 0; ///< Fragment points that needed no shadow ray at all
     double BVHBuildTime = 0.0;
     double RayTime = 0.0;
   };
@@ -93,6 +97,11 @@ public:
   /// Bytes held by the visibility cache; ReleaseCache() frees them.
   size_t GetCacheMemory() const { return this->Cache.GetMemory(); }
   void ReleaseCache();
+  /// Bytes held by shadow culling (its hierarchy and classification).
+  size_t GetShadowCullingMemory() const
+  {
+    return this->Rays ? this->Rays->GetShadowCullingMemory() : 0;
+  }
 
   /// Sets the visibility uniforms of a rewritten program that reads them.
   void ApplyUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
@@ -129,6 +138,7 @@ private:
     vtkRenderer* renderer, std::vector<double>& opacities);
   bool UpdateScene(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
     const Lighting& lighting, Counters& counters, vtkObject* owner);
+  void CullShadows(bool enabled, Counters& counters);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
   void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
   bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16]);

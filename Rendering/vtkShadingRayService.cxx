@@ -160,6 +160,7 @@ bool RayService::SetScene(const ReferenceScene& scene)
 {
   Internals& in = *this->Internal;
   in.ReleaseScene();
+  in.ForgetShadowCulling();
   in.Data = scene;
   in.TriMesh.clear();
   in.TriLocal.clear();
@@ -227,7 +228,8 @@ bool RayService::SetScene(const ReferenceScene& scene)
 
 void RayService::SetLighting(const ReferenceScene& lighting)
 {
-  ReferenceScene& d = this->Internal->Data;
+  Internals& in = *this->Internal;
+  ReferenceScene& d = in.Data;
   d.Lights = lighting.Lights;
   d.Ambient = lighting.Ambient;
   d.Background = lighting.Background;
@@ -236,6 +238,12 @@ void RayService::SetLighting(const ReferenceScene& lighting)
   d.Shadows = lighting.Shadows;
   d.AOSamples = lighting.AOSamples;
   d.AODistance = lighting.AODistance;
+  if (!in.CullingKey.empty() && in.ShadowCullingKey() != in.CullingKey)
+  {
+    in.CullingKey.clear(); // other lights: their pairs are classified again
+    in.Unblocked.clear();
+    in.ShadowFree.clear();
+  }
 }
 
 const ReferenceScene& RayService::GetScene() const
@@ -277,10 +285,11 @@ struct OcclusionTarget
 // The occlusion rays of one shading point, in order: one towards each light that casts a shadow
 // and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, target)` gets each
 // finite ray (re-centred frame); non-finite rays are counted in `skipped` and not emitted (their
-// point stays unshadowed).
+// point stays unshadowed). `unblocked`: the point's triangle's row of shadow culling (one flag
+// per light; null: none), whose lights need no ray.
 template <typename Emit>
 void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm::dvec3& center,
-  const ShadePoint& sp, uint32_t point, long long& skipped, Emit&& emit)
+  const ShadePoint& sp, uint32_t point, const uint8_t* unblocked, RayCounts& counts, Emit&& emit)
 {
   const glm::dvec3 pLocal = sp.P - center;
   // The point's error bound covers its own arithmetic, but Embree's float triangle test at a
@@ -298,7 +307,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
     if (!IsInEmbreeRange(org) || !IsInEmbreeRange(dir) || !IsValidRayExtent(tf))
     {
-      ++skipped;
+      ++counts.Skipped;
       return;
     }
     emit(org, dir, tf, OcclusionTarget{ point, slot, blocked });
@@ -314,6 +323,11 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
         !LightGeometry(light, sp.P, scene.MinDistance, l, atten, &r) || !(glm::dot(sp.N, l) > 0.0))
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
+      }
+      if (unblocked && unblocked[li])
+      {
+        ++counts.Culled; // nothing can block it: visible
+        continue;
       }
       // Up to (just short of) a positional light; to infinity towards a directional one.
       const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
@@ -385,10 +399,15 @@ void RayService::ComputeVisibility(
   targets.clear();
   traced.assign(ao ? n : 0, 0);
   const double aoDistance = in.AODistance();
+  const size_t lights = sc.Lights.size();
+  const size_t culled = lights > 0 ? in.Unblocked.size() / lights : 0; // triangles classified
   for (size_t i = 0; i < n; ++i)
   {
-    EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i),
-      counts.Skipped,
+    const int32_t tri = points[i].Triangle;
+    const uint8_t* row = tri >= 0 && static_cast<size_t>(tri) < culled
+      ? in.Unblocked.data() + static_cast<size_t>(tri) * lights
+      : nullptr;
+    EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i), row, counts,
       [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
       {
         rays.push_back(MakeOcclusionRay(org, dir, tfar));
@@ -442,7 +461,7 @@ void RayService::OcclusionRays(
   const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const
 {
   const Internals& in = *this->Internal;
-  EmitOcclusionRays(in.Data, in.AODistance(), in.Center, sp, 0, counts.Skipped,
+  EmitOcclusionRays(in.Data, in.AODistance(), in.Center, sp, 0, nullptr, counts,
     [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
     {
       OcclusionRay r;

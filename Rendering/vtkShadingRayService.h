@@ -76,6 +76,9 @@ struct ShadePoint
   glm::dvec3 Ng{ 0.0, 0.0, 1.0 };
   glm::dvec3 Error{ 0.0 };
   uint64_t Key = 0; ///< seeds the AO rotation (reproducible per point)
+  /// The triangle (in the concatenated list) the point lies on, for shadow culling; -1 for a
+  /// point that is not on one triangle (a vertex).
+  int32_t Triangle = -1;
 };
 
 /// Rays cast by one caller (each thread keeps its own and adds them up).
@@ -85,6 +88,7 @@ struct RayCounts
   long long Shadow = 0;
   long long AO = 0;
   long long Skipped = 0; ///< not traced because they were not finite
+  long long Culled = 0;  ///< shadow rays not cast: shadow culling proved them unblocked
   long long Total() const { return this->Primary + this->Shadow + this->AO; }
   RayCounts& operator+=(const RayCounts& o)
   {
@@ -92,6 +96,7 @@ struct RayCounts
     this->Shadow += o.Shadow;
     this->AO += o.AO;
     this->Skipped += o.Skipped;
+    this->Culled += o.Culled;
     return *this;
   }
 };
@@ -208,6 +213,35 @@ public:
    */
   void OcclusionRays(
     const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const;
+
+  ///@{
+  /**
+   * Shadow culling (vtkShadingShadowCulling.h): the (triangle, light) pairs whose shadow rays no
+   * triangle of the scene can block. ComputeVisibility casts no shadow ray from a point on such
+   * a triangle (ShadePoint::Triangle) towards such a light: its value is 1, as the ray would
+   * have found, and RayCounts::Culled counts it. It depends only on the geometry and the lights'
+   * positions, directions and shadow casting, so it is kept until SetScene, or a SetLighting
+   * that changes those (IsShadowCullingStale()).
+   * - PrepareShadowCulling() (not thread-safe): after a new scene, builds the culling hierarchy;
+   *   forgets the pairs of other lights. Returns false when there is nothing to cull (no
+   *   shadows, no scene).
+   * - CullShadows(begin, end): classifies triangles [begin, end); thread-safe for disjoint
+   *   ranges (the VTK side runs it with vtkSMPTools). Until a triangle is classified its rays
+   *   are cast, so any partial state is exact.
+   * - CullAllShadows(): both, serially (the CPU reference and tests).
+   * - ReleaseShadowCulling(): forgets it all (every shadow ray is cast again).
+   * - IsShadowFree(t): every light that casts shadows reaches every point of t unblocked (its
+   *   points need no shadow ray at all).
+   */
+  bool IsShadowCullingStale() const;
+  bool PrepareShadowCulling();
+  void CullShadows(int32_t begin, int32_t end) const;
+  void CullAllShadows();
+  void ReleaseShadowCulling();
+  bool IsShadowFree(int32_t global) const;
+  int GetNumberOfShadowCullings() const; ///< PrepareShadowCulling calls that classified anew
+  size_t GetShadowCullingMemory() const;
+  ///@}
 
   /// Whether some mesh of the scene has an opacity below 1 (its occlusion rays transmit).
   bool HasTransmission() const;

@@ -8,6 +8,7 @@
 #define vtkShadingRayServiceInternals_h
 
 #include "vtkShadingRayService.h"
+#include "vtkShadingShadowCulling.h"
 #include "vtkShadingTestHooks.h"
 
 #include <embree3/rtcore.h>
@@ -33,6 +34,15 @@ struct RayService::Internals
   std::vector<float> Opacity;    // of each mesh (geometry id), clamped to [0, 1]
   bool Transmission = false;     // some mesh has Opacity < 1
   bool FilterSupported = true;   // this Embree calls filter functions
+  // Shadow culling: the hierarchy (of this scene, when Culler.GetNumberOfTriangles() matches),
+  // the lights it classified (CullingKey), and per (triangle, light) 1 = no ray can be blocked
+  // (Unblocked, triangle-major), per triangle 1 = so for every shadowing light (ShadowFree).
+  ShadowCulling Culler;
+  bool CullerBuilt = false;
+  std::vector<double> CullingKey;
+  mutable std::vector<uint8_t> Unblocked;
+  mutable std::vector<uint8_t> ShadowFree;
+  int Cullings = 0;
 
   void Report(const std::string& message) const
   {
@@ -62,6 +72,14 @@ struct RayService::Internals
   bool EnsureDevice();
   void Recentre(const ReferenceScene& scene);
   void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
+  std::vector<double> ShadowCullingKey() const;
+  void ForgetShadowCulling()
+  {
+    this->CullerBuilt = false;
+    std::vector<double>().swap(this->CullingKey);
+    std::vector<uint8_t>().swap(this->Unblocked);
+    std::vector<uint8_t>().swap(this->ShadowFree);
+  }
   double AODistance() const
   {
     return this->Data.AODistance > 0.0 ? this->Data.AODistance : 0.1 * this->Diagonal;

@@ -52,6 +52,7 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   sp.N = TowardEye(fn, fn, sp.P, eye);
   sp.Error = InterpolationErrorBound(q, third);
   sp.Key = PositionKey(sp.P, 1); // by position: the same for any numbering of the meshes
+  sp.Triangle = global;
   return sp;
 }
 
@@ -103,6 +104,7 @@ ShadePoint RayService::FragmentShadePoint(
   sp.Ng = fn;
   sp.Error = InterpolationErrorBound(q, b);
   sp.Key = key;
+  sp.Triangle = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
   return sp;
 }
 

@@ -18,6 +18,7 @@ set(_vtkshading_core_tests
   TestShadingFloat:vtkShadingRenderingCore
   TestShadingSampling:vtkShadingRenderingCore
   TestShadowsBruteForce:vtkShadingRenderingCore
+  TestShadowCulling:vtkShadingRenderingCore
   TestShadingReference:vtkShadingRenderingCore
   TestShadingReferenceShadows:vtkShadingRenderingCore)
 foreach (_entry IN LISTS _vtkshading_core_tests)

@@ -228,7 +228,9 @@ TEST(Effects, ContactShadowsAtEveryFrequency)
 }
 
 // A tilted plane far from the origin under a light 1 degree above it: shadows on and off give
-// the same image (no acne), at offsets 0, 1e3, 1e5 and 1e6; no ray is skipped.
+// the same image (no acne), at offsets 0, 1e3, 1e5 and 1e6; no ray is skipped. Without shadow
+// culling every ray is cast (the ray offsets are what is tested); with it, none is (nothing can
+// shadow a lone plane), and the image is the same.
 TEST(Effects, NoAcneFarFromTheOrigin)
 {
   for (double offset : { 0.0, 1e3, 1e5, 1e6 })
@@ -236,7 +238,10 @@ TEST(Effects, NoAcneFarFromTheOrigin)
     for (int f :
       { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
     {
+     for (bool culling : { false, true })
+     {
       Scene scene(96, 96);
+      scene.Pass->SetShadowCulling(culling);
       const glm::dvec3 o(offset, -0.5 * offset, 0.25 * offset);
       vtkSmartPointer<vtkActor> plane = MakeActor(MakeSquare(glm::dvec3(0.0), 2.0, 1.0, 8));
       plane->SetOrientation(0.0, -30.0, 0.0);
@@ -261,7 +266,15 @@ TEST(Effects, NoAcneFarFromTheOrigin)
       const Image plain = scene.Render();
       scene.Renderer->UseShadowsOn();
       const Image shadowed = scene.Render();
-      EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+      if (culling && f != vtkBlinnPhongPass::VERTEX)
+      {
+        EXPECT_EQ(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+        EXPECT_EQ(scene.Pass->GetNumberOfShadowCullings(), 1);
+      }
+      else
+      {
+        EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+      }
       EXPECT_EQ(scene.Pass->GetNumberOfSkippedRaysLastFrame(), 0);
       if (f == vtkBlinnPhongPass::FRAGMENT)
       {
@@ -276,7 +289,9 @@ TEST(Effects, NoAcneFarFromTheOrigin)
       }
       EXPECT_GT(lit, 1000) << "offset " << offset;
       EXPECT_EQ(plain.RGBA, shadowed.RGBA)
-        << "acne at offset " << offset << " " << vtkBlinnPhongPass::GetFrequencyAsString(f);
+        << "acne at offset " << offset << " " << vtkBlinnPhongPass::GetFrequencyAsString(f)
+        << (culling ? " with" : " without") << " shadow culling";
+     }
     }
   }
 }

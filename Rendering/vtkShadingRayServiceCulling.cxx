@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// RayService's shadow culling (see vtkShadingRayService.h and vtkShadingShadowCulling.h).
+#include "vtkShadingRayService.h"
+#include "vtkShadingRayServiceInternals.h"
+
+#include "vtkShadingFloat.h"
+
+#include <limits>
+
+namespace vtkShadingCore
+{
+
+// What the classification depends on: per light, whether it casts shadows, whether it is
+// positional, and its position or direction. Empty without shadows.
+std::vector<double> RayService::Internals::ShadowCullingKey() const
+{
+  std::vector<double> key;
+  if (!this->Data.Shadows)
+  {
+    return key;
+  }
+  for (const BlinnPhongLight& light : this->Data.Lights)
+  {
+    const glm::dvec3& p = light.Positional ? light.Position : light.ToLight;
+    key.insert(key.end(),
+      { light.ShadowAttenuation > 0.0 ? 1.0 : 0.0, light.Positional ? 1.0 : 0.0, p.x, p.y, p.z });
+  }
+  return key;
+}
+
+bool RayService::IsShadowCullingStale() const
+{
+  const Internals& in = *this->Internal;
+  return in.Scene && in.Data.Shadows && !in.Data.Lights.empty() &&
+    (in.CullingKey.empty() || in.ShadowCullingKey() != in.CullingKey);
+}
+
+bool RayService::PrepareShadowCulling()
+{
+  Internals& in = *this->Internal;
+  if (!this->IsShadowCullingStale())
+  {
+    return false;
+  }
+  if (!in.CullerBuilt)
+  {
+    // The corners as Embree holds them (AddMesh): re-centred, NaN out of Embree's range.
+    std::vector<glm::dvec3> corners;
+    corners.reserve(3 * in.TriMesh.size());
+    const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN());
+    for (size_t t = 0; t < in.TriMesh.size(); ++t)
+    {
+      const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[t]];
+      const glm::u32vec3 tri = m.Triangles[in.TriLocal[t]];
+      for (uint32_t v : { tri.x, tri.y, tri.z })
+      {
+        const glm::dvec3 q = m.Points[v] - in.Center;
+        corners.push_back(IsInEmbreeRange(q) ? q : nan);
+      }
+    }
+    in.Culler.Build(corners);
+    in.CullerBuilt = true;
+  }
+  in.CullingKey = in.ShadowCullingKey();
+  in.Unblocked.assign(in.TriMesh.size() * in.Data.Lights.size(), 0);
+  in.ShadowFree.assign(in.TriMesh.size(), 0);
+  ++in.Cullings;
+  return true;
+}
+
+void RayService::CullShadows(int32_t begin, int32_t end) const
+{
+  const Internals& in = *this->Internal;
+  const std::vector<BlinnPhongLight>& lights = in.Data.Lights;
+  const size_t nl = lights.size();
+  if (nl == 0 || in.ShadowFree.empty() || begin < 0 ||
+    static_cast<size_t>(end) > in.ShadowFree.size())
+  {
+    return;
+  }
+  // From any point of the scene, a directional light's rays leave its box within a diagonal.
+  const double reach = 2.0 * in.Diagonal;
+  for (int32_t t = begin; t < end; ++t)
+  {
+    bool all = true;
+    for (size_t li = 0; li < nl; ++li)
+    {
+      const BlinnPhongLight& light = lights[li];
+      if (!(light.ShadowAttenuation > 0.0))
+      {
+        continue; // casts no shadow ray
+      }
+      const double len = glm::length(light.ToLight);
+      const bool unblocked = light.Positional
+        ? in.Culler.Unblocked(t, light.Position - in.Center, true, 0.0)
+        : len > 0.0 && in.Culler.Unblocked(t, light.ToLight / len, false, reach);
+      in.Unblocked[static_cast<size_t>(t) * nl + li] = unblocked ? 1 : 0;
+      all = all && unblocked;
+    }
+    in.ShadowFree[t] = all ? 1 : 0;
+  }
+}
+
+void RayService::CullAllShadows()
+{
+  if (this->PrepareShadowCulling())
+  {
+    this->CullShadows(0, this->GetNumberOfTriangles());
+  }
+}
+
+void RayService::ReleaseShadowCulling()
+{
+  Internals& in = *this->Internal;
+  in.ForgetShadowCulling();
+  in.Culler = ShadowCulling();
+}
+
+bool RayService::IsShadowFree(int32_t global) const
+{
+  const Internals& in = *this->Internal;
+  return global >= 0 && static_cast<size_t>(global) < in.ShadowFree.size() &&
+    in.ShadowFree[global] != 0;
+}
+
+int RayService::GetNumberOfShadowCullings() const
+{
+  return this->Internal->Cullings;
+}
+
+size_t RayService::GetShadowCullingMemory() const
+{
+  const Internals& in = *this->Internal;
+  return in.Culler.GetMemory() + in.Unblocked.capacity() + in.ShadowFree.capacity() +
+    in.CullingKey.capacity() * sizeof(double);
+}
+
+} // namespace vtkShadingCore

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkShadingShadowCulling.h
+ * @brief  VTK-free conservative shadow culling: which (triangle, light) pairs no other triangle
+ *         of the scene can shadow, so that their shadow rays need not be cast.
+ *
+ * Every shadow ray from a point of triangle T towards a positional light L runs inside the
+ * tetrahedron conv(T, L) (towards a directional light, inside the prism T swept along the light
+ * until it leaves the scene), give or take the ray origin's offset off T. If a separating axis
+ * (the volume's face normals, the other triangle's normal, the cross products of their edges)
+ * shows that no other triangle meets that volume grown by a margin larger than any ray offset
+ * and float rounding, no ray from T can be blocked: the light's visibility there is exactly 1,
+ * and the ray service does not cast it. "Unknown" always means "cast the rays", so the test may
+ * only err towards casting.
+ *
+ * One exception to the margin: the plane of T itself. Every shadow ray starts strictly on the
+ * light's side of that plane (OffsetRayOrigin), so a triangle lying on or behind it (T's
+ * neighbours on a convex surface, the rest of a flat ground) cannot block it; "on" allows the
+ * rounding of float corners, 2 float epsilons of the coordinates' magnitude, as the ray offsets
+ * treat T itself.
+ *
+ * Coordinates are those Embree holds: re-centred and rounded to float (converted back exactly),
+ * so the triangles tested are the triangles traced. Triangles with a non-finite corner are never
+ * hit by Embree and block nothing; as T they are never culled. A bounding-volume hierarchy of
+ * its own (boxes, median splits) finds the candidates: a node is skipped when one of the
+ * volume's planes separates its box.
+ *
+ * Unit tests: Testing/Cxx/TestShadowCulling.cxx (the culled values equal the traced ones).
+ */
+#ifndef vtkShadingShadowCulling_h
+#define vtkShadingShadowCulling_h
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace vtkShadingCore
+{
+
+class ShadowCulling
+{
+public:
+  /// The scene's triangles, three corners each (re-centred, as Embree holds them in float).
+  void Build(const std::vector<glm::dvec3>& corners);
+  int32_t GetNumberOfTriangles() const { return static_cast<int32_t>(this->Corners.size() / 3); }
+
+  /**
+   * Whether no triangle other than `t` can block a shadow ray from a point of t towards a
+   * positional light at `light` (re-centred), or, when !positional, towards direction `light`
+   * (unit) over a distance `reach` (enough to leave the scene). False when unsure: a degenerate
+   * or non-finite t, a light in (or grazing) t's plane.
+   */
+  bool Unblocked(int32_t t, const glm::dvec3& light, bool positional, double reach) const;
+
+  /// Bytes held (corners and hierarchy).
+  size_t GetMemory() const;
+
+private:
+  struct Node
+  {
+    glm::dvec3 Lo, Hi;
+    int32_t Start = 0; // leaf: first index in Order; inner: the right child (left is next)
+    int32_t Count = 0; // leaf: its triangles (> 0); inner: 0
+  };
+  struct Volume;
+  int32_t BuildNode(int32_t begin, int32_t end, int depth);
+  bool Blocks(int32_t q, int32_t t, const Volume& v) const;
+
+  std::vector<glm::dvec3> Corners;
+  std::vector<int32_t> Order; // triangles with finite corners, in leaf order
+  std::vector<glm::dvec3> Centroids;
+  std::vector<Node> Nodes;
+  double Margin = 0.0; // larger than any ray origin's offset and the float tests' rounding
+};
+
+} // namespace vtkShadingCore
+
+#endif

@@ -1,0 +1,362 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shadow culling (vtkShadingShadowCulling.h) changes no value: a ray service that culls and one
+// that casts every ray give bitwise the same visibility at Face centroids and at random points
+// of every triangle (corners and edges included), over scenes chosen to be hard for it:
+// coplanar grids, a closed room lit from inside, a concave fold, slivers, a triangle soup,
+// huge coordinates, a light on a surface and a directional light. It must also cull (the
+// check can fail both ways), keep its work across lighting changes that cannot matter, and
+// refuse what it cannot decide.
+#include "vtkShadingRayService.h"
+#include "vtkShadingShadowCulling.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace vtkShadingCore;
+using glm::dvec3;
+
+namespace
+{
+const double kPi = 3.14159265358979323846;
+
+// An n x n grid of 2 n^2 triangles: corner o, edge vectors u and v.
+ReferenceMesh Grid(const dvec3& o, const dvec3& u, const dvec3& v, int n)
+{
+  ReferenceMesh m;
+  const dvec3 nrm = glm::normalize(glm::cross(u, v));
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.Points.push_back(o + (double(i) / n) * u + (double(j) / n) * v);
+      m.Normals.push_back(nrm);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.Triangles.push_back({ a, b, d });
+      m.Triangles.push_back({ a, d, c });
+    }
+  }
+  return m;
+}
+
+ReferenceMesh Sphere(const dvec3& c, double r, int slices, int stacks)
+{
+  ReferenceMesh m;
+  for (int j = 0; j <= stacks; ++j)
+  {
+    const double t = kPi * j / stacks;
+    for (int i = 0; i < slices; ++i)
+    {
+      const double p = 2.0 * kPi * i / slices;
+      const dvec3 n(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+      m.Points.push_back(c + r * n);
+      m.Normals.push_back(n);
+    }
+  }
+  for (int j = 0; j < stacks; ++j)
+  {
+    for (int i = 0; i < slices; ++i)
+    {
+      const unsigned a = j * slices + i, b = j * slices + (i + 1) % slices, c2 = a + slices,
+                     d = b + slices;
+      if (j > 0)
+      {
+        m.Triangles.push_back({ a, c2, b });
+      }
+      if (j + 1 < stacks)
+      {
+        m.Triangles.push_back({ b, c2, d });
+      }
+    }
+  }
+  return m;
+}
+
+BlinnPhongLight Point(const dvec3& p)
+{
+  BlinnPhongLight l;
+  l.Positional = true;
+  l.Position = p;
+  return l;
+}
+
+BlinnPhongLight Sun(const dvec3& toLight)
+{
+  BlinnPhongLight l;
+  l.Positional = false;
+  l.ToLight = glm::normalize(toLight);
+  return l;
+}
+
+struct Case
+{
+  std::string Name;
+  ReferenceScene Scene;
+  double MinCulledFraction; // of the shadow rays the uncut service casts
+};
+
+ReferenceScene Shadowed(std::vector<ReferenceMesh> meshes, std::vector<BlinnPhongLight> lights)
+{
+  ReferenceScene s;
+  s.Meshes = std::move(meshes);
+  s.Lights = std::move(lights);
+  s.Shadows = true;
+  return s;
+}
+
+std::vector<Case> Cases()
+{
+  std::vector<Case> cases;
+  const dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  cases.push_back({ "ball over ground",
+    Shadowed({ Grid(dvec3(-4, -4, 0), 8.0 * x, 8.0 * y, 24), Sphere(dvec3(0.3, -0.2, 1.2), 0.7, 32, 16) },
+      { Point(dvec3(1.0, 0.5, 4.0)), Sun(dvec3(-0.6, 0.3, 1.0)) }),
+    0.5 });
+  // A closed box seen from inside, lit from inside: every wall sees the others.
+  std::vector<ReferenceMesh> room;
+  room.push_back(Grid(dvec3(-1, -1, -1), 2.0 * x, 2.0 * y, 6));
+  room.push_back(Grid(dvec3(-1, -1, 1), 2.0 * y, 2.0 * x, 6));
+  room.push_back(Grid(dvec3(-1, -1, -1), 2.0 * z, 2.0 * x, 6));
+  room.push_back(Grid(dvec3(-1, 1, -1), 2.0 * x, 2.0 * z, 6));
+  room.push_back(Grid(dvec3(-1, -1, -1), 2.0 * y, 2.0 * z, 6));
+  room.push_back(Grid(dvec3(1, -1, -1), 2.0 * z, 2.0 * y, 6));
+  room.push_back(Sphere(dvec3(0.2, 0.1, -0.5), 0.3, 16, 8));
+  cases.push_back({ "room", Shadowed(room, { Point(dvec3(0.3, -0.4, 0.6)) }), 0.2 });
+  // A concave fold (a V-shaped valley) under a low light: one slope shadows the other.
+  cases.push_back({ "fold",
+    Shadowed({ Grid(dvec3(0, 0, 0), dvec3(-2, 0, 1), 3.0 * y, 8), Grid(dvec3(0, 0, 0), dvec3(2, 0, 1), 3.0 * y, 8) },
+      { Point(dvec3(-4.0, 1.5, 1.2)) }),
+    0.3 });
+  // Slivers: a fan of needle triangles over a ground, and a ground with coplanar neighbours.
+  ReferenceMesh fan;
+  for (int i = 0; i <= 40; ++i)
+  {
+    const double a = 1e-2 * i; // 100:1 needles
+    fan.Points.push_back(dvec3(std::cos(a), std::sin(a), 0.5));
+    fan.Normals.push_back(z);
+  }
+  fan.Points.push_back(dvec3(0, 0, 0.5));
+  fan.Normals.push_back(z);
+  for (unsigned i = 0; i < 40; ++i)
+  {
+    fan.Triangles.push_back({ 41, i, i + 1 });
+  }
+  cases.push_back({ "slivers",
+    Shadowed({ fan, Grid(dvec3(-2, -2, 0), 4.0 * x, 4.0 * y, 16) }, { Point(dvec3(0.4, 0.1, 3.0)) }),
+    0.3 });
+  // A soup of random triangles in a cube.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ReferenceMesh soup;
+  for (unsigned t = 0; t < 300; ++t)
+  {
+    const dvec3 c(u(rng), u(rng), u(rng));
+    for (int k = 0; k < 3; ++k)
+    {
+      soup.Points.push_back(c + 0.15 * dvec3(u(rng), u(rng), u(rng)));
+      soup.Normals.push_back(dvec3(0.0));
+    }
+    soup.Triangles.push_back({ 3 * t, 3 * t + 1, 3 * t + 2 });
+  }
+  cases.push_back({ "soup", Shadowed({ soup }, { Point(dvec3(0.2, 0.3, 2.5)), Sun(dvec3(1, -1, 0.5)) }), 0.05 });
+  // Far from the origin: the ball over ground moved by 1e5.
+  ReferenceScene far = cases[0].Scene;
+  const dvec3 offset(1e5, -5e4, 2.5e4);
+  for (ReferenceMesh& m : far.Meshes)
+  {
+    for (dvec3& p : m.Points)
+    {
+      p += offset;
+    }
+  }
+  far.Lights[0].Position += offset;
+  cases.push_back({ "far from the origin", far, 0.5 });
+  // A light on the ground's plane, and one just above it.
+  cases.push_back({ "light on the surface",
+    Shadowed({ Grid(dvec3(-2, -2, 0), 4.0 * x, 4.0 * y, 8), Sphere(dvec3(0, 0, 0.5), 0.3, 12, 6) },
+      { Point(dvec3(1.0, 0.5, 0.0)), Point(dvec3(-1.0, 0.5, 1e-4)) }),
+    0.0 });
+  return cases;
+}
+
+// Every shadow value of the scene at Face centroids and at random points of every triangle (its
+// corners, edge midpoints and points 1e-7 inside an edge included), from `rays`.
+std::vector<float> Values(const RayService& rays, RayCounts& counts)
+{
+  std::vector<ShadePoint> points;
+  const ReferenceScene& sc = rays.GetScene();
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const ReferenceMesh& m : sc.Meshes)
+  {
+    for (const dvec3& p : m.Points)
+    {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  const dvec3 eyes[2] = { 0.5 * (lo + hi) + dvec3(0.3, -3.0, 2.0) * glm::length(hi - lo),
+    0.5 * (lo + hi) + dvec3(-0.2, 0.4, -2.0) * glm::length(hi - lo) };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int32_t g = 0; g < rays.GetNumberOfTriangles(); ++g)
+  {
+    int32_t mesh = 0;
+    while (rays.GetEndTriangle(mesh) <= g)
+    {
+      ++mesh;
+    }
+    for (const dvec3& eye : eyes)
+    {
+      points.push_back(rays.FaceShadePoint(g, eye));
+      std::vector<std::array<double, 3>> bs = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+        { 0.5, 0.5, 0 }, { 0, 0.5, 0.5 }, { 1e-7, 0.5, 0.5 - 1e-7 } };
+      for (int k = 0; k < 4; ++k)
+      {
+        double a = u(rng), b = u(rng);
+        if (a + b > 1.0)
+        {
+          a = 1.0 - a;
+          b = 1.0 - b;
+        }
+        bs.push_back({ 1.0 - a - b, a, b });
+      }
+      for (const auto& b : bs)
+      {
+        PrimaryHit hit;
+        hit.Mesh = mesh;
+        hit.Triangle = static_cast<uint32_t>(g - rays.GetFirstTriangle(mesh));
+        hit.B[0] = b[0];
+        hit.B[1] = b[1];
+        hit.B[2] = b[2];
+        points.push_back(rays.FragmentShadePoint(hit, eye, points.size()));
+      }
+    }
+  }
+  const int stride = rays.GetVisibilityStride();
+  std::vector<float> values(points.size() * stride);
+  std::vector<float*> out(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    out[i] = values.data() + i * stride;
+  }
+  rays.ComputeVisibility(points.data(), out.data(), points.size(), counts);
+  return values;
+}
+}
+
+TEST(ShadowCulling, CulledValuesEqualTracedValues)
+{
+  for (const Case& c : Cases())
+  {
+    RayService traced, culled;
+    ASSERT_TRUE(traced.SetScene(c.Scene));
+    ASSERT_TRUE(culled.SetScene(c.Scene));
+    culled.CullAllShadows();
+    RayCounts tc, cc;
+    const std::vector<float> a = Values(traced, tc), b = Values(culled, cc);
+    ASSERT_EQ(a.size(), b.size());
+    size_t differ = 0, shadowed = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+      differ += a[i] != b[i] ? 1 : 0;
+      shadowed += a[i] < 1.0f ? 1 : 0;
+    }
+    const double fraction = tc.Shadow > 0 ? double(cc.Culled) / tc.Shadow : 0.0;
+    std::printf("%-22s %zu values, %zu shadowed, %lld rays traced, %lld with culling, %lld "
+                "culled (%.1f %%), %zu differ\n",
+      c.Name.c_str(), a.size(), shadowed, tc.Shadow, cc.Shadow, cc.Culled, 100.0 * fraction,
+      differ);
+    EXPECT_EQ(differ, 0u) << c.Name;
+    EXPECT_EQ(tc.Culled, 0) << c.Name;
+    EXPECT_EQ(cc.Shadow + cc.Culled, tc.Shadow) << c.Name << ": every ray is cast or culled";
+    EXPECT_GE(fraction, c.MinCulledFraction) << c.Name;
+    EXPECT_GT(shadowed, 0u) << c.Name << ": the scene must have shadows to lose";
+  }
+}
+
+TEST(ShadowCulling, KeptUntilTheGeometryOrTheLightsMove)
+{
+  ReferenceScene scene = Cases()[0].Scene;
+  RayService rays;
+  ASSERT_TRUE(rays.SetScene(scene));
+  EXPECT_TRUE(rays.IsShadowCullingStale());
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 1);
+  EXPECT_FALSE(rays.IsShadowCullingStale());
+  EXPECT_GT(rays.GetShadowCullingMemory(), 0u);
+  // Intensities, colours, ambient and AO cannot change what blocks a shadow ray.
+  scene.Lights[0].DiffuseI = dvec3(3.0);
+  scene.Ambient = dvec3(0.2);
+  scene.AOSamples = 4;
+  rays.SetLighting(scene);
+  EXPECT_FALSE(rays.IsShadowCullingStale());
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 1);
+  // A light that moves, or stops casting shadows: classified again.
+  scene.Lights[0].Position.x += 0.5;
+  rays.SetLighting(scene);
+  EXPECT_TRUE(rays.IsShadowCullingStale());
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 2);
+  scene.Lights[1].ShadowAttenuation = 0.0;
+  rays.SetLighting(scene);
+  EXPECT_TRUE(rays.IsShadowCullingStale());
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 3);
+  // New geometry, and release.
+  ASSERT_TRUE(rays.SetScene(scene));
+  EXPECT_TRUE(rays.IsShadowCullingStale());
+  EXPECT_FALSE(rays.IsShadowFree(0));
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 4);
+  rays.ReleaseShadowCulling();
+  EXPECT_TRUE(rays.IsShadowCullingStale());
+  EXPECT_EQ(rays.GetShadowCullingMemory(), 0u);
+  // Without shadows there is nothing to classify.
+  scene.Shadows = false;
+  rays.SetLighting(scene);
+  EXPECT_FALSE(rays.IsShadowCullingStale());
+  rays.CullAllShadows();
+  EXPECT_EQ(rays.GetNumberOfShadowCullings(), 4);
+}
+
+TEST(ShadowCulling, RefusesWhatItCannotDecide)
+{
+  const double nan = std::nan("");
+  // 0: a unit triangle at z = 0; 1: degenerate (collinear); 2: a NaN corner; 3: far off, small.
+  const std::vector<dvec3> corners = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 3, 0, 1 },
+    { 4, 1, 1 }, { 5, 2, 1 }, { nan, 0, 0 }, { 1, 0, 3 }, { 0, 1, 3 }, { 5, 5, 5 },
+    { 5.1, 5, 5 }, { 5, 5.1, 5 } };
+  ShadowCulling c;
+  c.Build(corners);
+  ASSERT_EQ(c.GetNumberOfTriangles(), 4);
+  // Above the unit triangle: the NaN triangle (which Embree never hits) blocks nothing.
+  EXPECT_TRUE(c.Unblocked(0, dvec3(0.2, 0.2, 4.0), true, 0.0));
+  EXPECT_TRUE(c.Unblocked(0, dvec3(0.0, 0.0, 1.0), false, 20.0));
+  EXPECT_TRUE(c.Unblocked(0, dvec3(0.2, 0.2, -4.0), true, 0.0)); // from below: nothing there
+  // The light in the triangle's plane, or grazing it; a light through the far triangle.
+  EXPECT_FALSE(c.Unblocked(0, dvec3(3.0, 0.5, 0.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(0, dvec3(1.0, 0.0, 0.0), false, 20.0));
+  EXPECT_FALSE(c.Unblocked(0, dvec3(10.0, 10.0, 10.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(0, glm::normalize(dvec3(1.0, 1.0, 1.0)), false, 20.0));
+  // A degenerate or non-finite triangle, an id out of range, a non-finite light.
+  EXPECT_FALSE(c.Unblocked(1, dvec3(0.0, 0.0, 5.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(2, dvec3(0.0, 0.0, 5.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(-1, dvec3(0.0, 0.0, 5.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(4, dvec3(0.0, 0.0, 5.0), true, 0.0));
+  EXPECT_FALSE(c.Unblocked(0, dvec3(nan, 0.0, 5.0), true, 0.0));
+  // An empty scene culls nothing.
+  ShadowCulling empty;
+  empty.Build({});
+  EXPECT_FALSE(empty.Unblocked(0, dvec3(0.0, 0.0, 5.0), true, 0.0));
+}
