@@ -247,7 +247,8 @@ void vtkBlinnPhongVisibilityStage::CullShadows(bool enabled, Counters& counters)
   const auto t0 = Clock::now();
   if (rays.PrepareShadowCulling())
   {
-    vtkSMPTools::For(0, rays.GetNumberOfTriangles(), [&](vtkIdType b, vtkIdType e)
+    vtkSMPTools::For(0, rays.GetNumberOfTriangles(),
+      [&](vtkIdType b, vtkIdType e)
       { rays.CullShadows(static_cast<int32_t>(b), static_cast<int32_t>(e)); });
     counters.ShadowCullings = 1;
     counters.ShadowCullingTime = Seconds(t0);

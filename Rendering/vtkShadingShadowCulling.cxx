@@ -24,7 +24,8 @@ bool Finite(const glm::dvec3& p)
 }
 
 // The smallest and largest of dot(n, x) over the box [lo, hi].
-void BoxRange(const glm::dvec3& n, const glm::dvec3& lo, const glm::dvec3& hi, double& mn, double& mx)
+void BoxRange(
+  const glm::dvec3& n, const glm::dvec3& lo, const glm::dvec3& hi, double& mn, double& mx)
 {
   mn = mx = 0.0;
   for (int k = 0; k < 3; ++k)
@@ -54,7 +55,8 @@ struct ShadowCulling::Volume
 
   // A face through p and q and (for a tetrahedron) the apex or (for a prism) along `along`,
   // facing away from r. False when it is degenerate.
-  bool AddFace(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& along, const glm::dvec3& r)
+  bool AddFace(
+    const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& along, const glm::dvec3& r)
   {
     glm::dvec3 m = glm::cross(q - p, along);
     const double len = glm::length(m);
@@ -131,11 +133,12 @@ int32_t ShadowCulling::BuildNode(int32_t begin, int32_t end, int depth)
     this->Nodes[index].Count = end - begin;
     return index;
   }
-  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+  const int axis =
+    extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
   const int32_t mid = begin + (end - begin) / 2;
   std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid,
-    this->Order.begin() + end, [&](int32_t a, int32_t b)
-    { return this->Centroids[a][axis] < this->Centroids[b][axis]; });
+    this->Order.begin() + end,
+    [&](int32_t a, int32_t b) { return this->Centroids[a][axis] < this->Centroids[b][axis]; });
   this->BuildNode(begin, mid, depth + 1);
   const int32_t right = this->BuildNode(mid, end, depth + 1);
   this->Nodes[index].Start = right;
@@ -153,8 +156,7 @@ bool ShadowCulling::Blocks(int32_t q, int32_t t, const Volume& v) const
   // On or behind T's plane: no ray can reach it.
   const double coplanar =
     std::max(v.Coplanar, 2.0 * FloatEps * std::max({ MaxAbs(c[0]), MaxAbs(c[1]), MaxAbs(c[2]) }));
-  if (std::max({ glm::dot(v.N, c[0]), glm::dot(v.N, c[1]), glm::dot(v.N, c[2]) }) - v.D <=
-    coplanar)
+  if (std::max({ glm::dot(v.N, c[0]), glm::dot(v.N, c[1]), glm::dot(v.N, c[2]) }) - v.D <= coplanar)
   {
     return false;
   }
@@ -178,8 +180,8 @@ bool ShadowCulling::Blocks(int32_t q, int32_t t, const Volume& v) const
   };
   for (int f = 0; f < v.NF; ++f)
   {
-    if (std::min({ glm::dot(v.FaceN[f], c[0]), glm::dot(v.FaceN[f], c[1]),
-          glm::dot(v.FaceN[f], c[2]) }) -
+    if (std::min(
+          { glm::dot(v.FaceN[f], c[0]), glm::dot(v.FaceN[f], c[1]), glm::dot(v.FaceN[f], c[2]) }) -
         v.FaceD[f] >
       this->Margin)
     {

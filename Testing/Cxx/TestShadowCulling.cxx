@@ -119,7 +119,8 @@ std::vector<Case> Cases()
   std::vector<Case> cases;
   const dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
   cases.push_back({ "ball over ground",
-    Shadowed({ Grid(dvec3(-4, -4, 0), 8.0 * x, 8.0 * y, 24), Sphere(dvec3(0.3, -0.2, 1.2), 0.7, 32, 16) },
+    Shadowed(
+      { Grid(dvec3(-4, -4, 0), 8.0 * x, 8.0 * y, 24), Sphere(dvec3(0.3, -0.2, 1.2), 0.7, 32, 16) },
       { Point(dvec3(1.0, 0.5, 4.0)), Sun(dvec3(-0.6, 0.3, 1.0)) }),
     0.5 });
   // A closed box seen from inside, lit from inside: every wall sees the others.
@@ -134,7 +135,8 @@ std::vector<Case> Cases()
   cases.push_back({ "room", Shadowed(room, { Point(dvec3(0.3, -0.4, 0.6)) }), 0.2 });
   // A concave fold (a V-shaped valley) under a low light: one slope shadows the other.
   cases.push_back({ "fold",
-    Shadowed({ Grid(dvec3(0, 0, 0), dvec3(-2, 0, 1), 3.0 * y, 8), Grid(dvec3(0, 0, 0), dvec3(2, 0, 1), 3.0 * y, 8) },
+    Shadowed({ Grid(dvec3(0, 0, 0), dvec3(-2, 0, 1), 3.0 * y, 8),
+               Grid(dvec3(0, 0, 0), dvec3(2, 0, 1), 3.0 * y, 8) },
       { Point(dvec3(-4.0, 1.5, 1.2)) }),
     0.3 });
   // Slivers: a fan of needle triangles over a ground, and a ground with coplanar neighbours.
@@ -152,7 +154,8 @@ std::vector<Case> Cases()
     fan.Triangles.push_back({ 41, i, i + 1 });
   }
   cases.push_back({ "slivers",
-    Shadowed({ fan, Grid(dvec3(-2, -2, 0), 4.0 * x, 4.0 * y, 16) }, { Point(dvec3(0.4, 0.1, 3.0)) }),
+    Shadowed(
+      { fan, Grid(dvec3(-2, -2, 0), 4.0 * x, 4.0 * y, 16) }, { Point(dvec3(0.4, 0.1, 3.0)) }),
     0.3 });
   // A soup of random triangles in a cube.
   std::mt19937 rng(7);
@@ -168,7 +171,8 @@ std::vector<Case> Cases()
     }
     soup.Triangles.push_back({ 3 * t, 3 * t + 1, 3 * t + 2 });
   }
-  cases.push_back({ "soup", Shadowed({ soup }, { Point(dvec3(0.2, 0.3, 2.5)), Sun(dvec3(1, -1, 0.5)) }), 0.05 });
+  cases.push_back(
+    { "soup", Shadowed({ soup }, { Point(dvec3(0.2, 0.3, 2.5)), Sun(dvec3(1, -1, 0.5)) }), 0.05 });
   // Far from the origin: the ball over ground moved by 1e5.
   ReferenceScene far = cases[0].Scene;
   const dvec3 offset(1e5, -5e4, 2.5e4);
@@ -335,8 +339,8 @@ TEST(ShadowCulling, RefusesWhatItCannotDecide)
   const double nan = std::nan("");
   // 0: a unit triangle at z = 0; 1: degenerate (collinear); 2: a NaN corner; 3: far off, small.
   const std::vector<dvec3> corners = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 3, 0, 1 },
-    { 4, 1, 1 }, { 5, 2, 1 }, { nan, 0, 0 }, { 1, 0, 3 }, { 0, 1, 3 }, { 5, 5, 5 },
-    { 5.1, 5, 5 }, { 5, 5.1, 5 } };
+    { 4, 1, 1 }, { 5, 2, 1 }, { nan, 0, 0 }, { 1, 0, 3 }, { 0, 1, 3 }, { 5, 5, 5 }, { 5.1, 5, 5 },
+    { 5, 5.1, 5 } };
   ShadowCulling c;
   c.Build(corners);
   ASSERT_EQ(c.GetNumberOfTriangles(), 4);

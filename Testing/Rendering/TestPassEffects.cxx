@@ -238,60 +238,60 @@ TEST(Effects, NoAcneFarFromTheOrigin)
     for (int f :
       { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
     {
-     for (bool culling : { false, true })
-     {
-      Scene scene(96, 96);
-      scene.Pass->SetShadowCulling(culling);
-      const glm::dvec3 o(offset, -0.5 * offset, 0.25 * offset);
-      vtkSmartPointer<vtkActor> plane = MakeActor(MakeSquare(glm::dvec3(0.0), 2.0, 1.0, 8));
-      plane->SetOrientation(0.0, -30.0, 0.0);
-      plane->SetPosition(o.x, o.y, o.z);
-      plane->GetProperty()->SetAmbient(0.0);
-      plane->GetProperty()->SetSpecular(0.0);
-      scene.Renderer->AddActor(plane);
-      // The plane's normal after the rotation, and a direction 1 degree above it.
-      vtkNew<vtkMatrix4x4> m;
-      plane->GetMatrix(m);
-      const glm::dvec3 n =
-        glm::normalize(glm::dvec3(m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)));
-      const glm::dvec3 along =
-        glm::normalize(glm::dvec3(m->GetElement(0, 0), m->GetElement(1, 0), m->GetElement(2, 0)));
-      const double a = vtkShadingCore::Radians(1.0);
-      const glm::dvec3 toLight = std::cos(a) * along + std::sin(a) * n;
-      scene.AddLight(o + toLight, false, 20.0, glm::dvec3(1.0), glm::dvec3(1.0), o);
-      scene.LookAt(o + 5.0 * n, o);
-      vtkCamera* cam = scene.Renderer->GetActiveCamera();
-      cam->SetViewUp(0.0, 1.0, 0.0);
-      scene.Pass->SetFrequency(f);
-      const Image plain = scene.Render();
-      scene.Renderer->UseShadowsOn();
-      const Image shadowed = scene.Render();
-      if (culling && f != vtkBlinnPhongPass::VERTEX)
+      for (bool culling : { false, true })
       {
-        EXPECT_EQ(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
-        EXPECT_EQ(scene.Pass->GetNumberOfShadowCullings(), 1);
+        Scene scene(96, 96);
+        scene.Pass->SetShadowCulling(culling);
+        const glm::dvec3 o(offset, -0.5 * offset, 0.25 * offset);
+        vtkSmartPointer<vtkActor> plane = MakeActor(MakeSquare(glm::dvec3(0.0), 2.0, 1.0, 8));
+        plane->SetOrientation(0.0, -30.0, 0.0);
+        plane->SetPosition(o.x, o.y, o.z);
+        plane->GetProperty()->SetAmbient(0.0);
+        plane->GetProperty()->SetSpecular(0.0);
+        scene.Renderer->AddActor(plane);
+        // The plane's normal after the rotation, and a direction 1 degree above it.
+        vtkNew<vtkMatrix4x4> m;
+        plane->GetMatrix(m);
+        const glm::dvec3 n =
+          glm::normalize(glm::dvec3(m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2)));
+        const glm::dvec3 along =
+          glm::normalize(glm::dvec3(m->GetElement(0, 0), m->GetElement(1, 0), m->GetElement(2, 0)));
+        const double a = vtkShadingCore::Radians(1.0);
+        const glm::dvec3 toLight = std::cos(a) * along + std::sin(a) * n;
+        scene.AddLight(o + toLight, false, 20.0, glm::dvec3(1.0), glm::dvec3(1.0), o);
+        scene.LookAt(o + 5.0 * n, o);
+        vtkCamera* cam = scene.Renderer->GetActiveCamera();
+        cam->SetViewUp(0.0, 1.0, 0.0);
+        scene.Pass->SetFrequency(f);
+        const Image plain = scene.Render();
+        scene.Renderer->UseShadowsOn();
+        const Image shadowed = scene.Render();
+        if (culling && f != vtkBlinnPhongPass::VERTEX)
+        {
+          EXPECT_EQ(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+          EXPECT_EQ(scene.Pass->GetNumberOfShadowCullings(), 1);
+        }
+        else
+        {
+          EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
+        }
+        EXPECT_EQ(scene.Pass->GetNumberOfSkippedRaysLastFrame(), 0);
+        if (f == vtkBlinnPhongPass::FRAGMENT)
+        {
+          // The pixels' points came from the rasterizer (RasterShadingPoints, the default).
+          EXPECT_EQ(scene.Pass->GetNumberOfPrimaryRaysLastFrame(), 0);
+          EXPECT_GT(scene.Pass->GetNumberOfRasterizedShadingPointsLastFrame(), 1000);
+        }
+        long lit = 0;
+        for (size_t k = 0; k < plain.RGBA.size(); k += 4)
+        {
+          lit += plain.RGBA[k] > 0 ? 1 : 0;
+        }
+        EXPECT_GT(lit, 1000) << "offset " << offset;
+        EXPECT_EQ(plain.RGBA, shadowed.RGBA)
+          << "acne at offset " << offset << " " << vtkBlinnPhongPass::GetFrequencyAsString(f)
+          << (culling ? " with" : " without") << " shadow culling";
       }
-      else
-      {
-        EXPECT_GT(scene.Pass->GetNumberOfShadowRaysLastFrame(), 0);
-      }
-      EXPECT_EQ(scene.Pass->GetNumberOfSkippedRaysLastFrame(), 0);
-      if (f == vtkBlinnPhongPass::FRAGMENT)
-      {
-        // The pixels' points came from the rasterizer (RasterShadingPoints, the default).
-        EXPECT_EQ(scene.Pass->GetNumberOfPrimaryRaysLastFrame(), 0);
-        EXPECT_GT(scene.Pass->GetNumberOfRasterizedShadingPointsLastFrame(), 1000);
-      }
-      long lit = 0;
-      for (size_t k = 0; k < plain.RGBA.size(); k += 4)
-      {
-        lit += plain.RGBA[k] > 0 ? 1 : 0;
-      }
-      EXPECT_GT(lit, 1000) << "offset " << offset;
-      EXPECT_EQ(plain.RGBA, shadowed.RGBA)
-        << "acne at offset " << offset << " " << vtkBlinnPhongPass::GetFrequencyAsString(f)
-        << (culling ? " with" : " without") << " shadow culling";
-     }
     }
   }
 }
