@@ -57,25 +57,32 @@ vtkBlinnPhongPixelTriangles::vtkBlinnPhongPixelTriangles() = default;
 vtkBlinnPhongPixelTriangles::~vtkBlinnPhongPixelTriangles() = default;
 
 //------------------------------------------------------------------------------
-// The scene's triangles as float vertices re-centred on the ray service's centre, three per
-// triangle in the concatenated order (gl_PrimitiveID + the mesh's first triangle is the index).
+// The scene's meshes as float vertices re-centred on the ray service's centre, one vertex per
+// point (the meshes one after the other), and their triangles as indices in the concatenated
+// order (gl_PrimitiveID + the mesh's first triangle is the index). Indexed, so that each point
+// is transformed once, not once per triangle that uses it.
 bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
 {
   const auto& meshes = rays.GetScene().Meshes;
   const glm::dvec3 center = rays.GetCenter();
-  std::vector<float> xyz(9 * static_cast<size_t>(rays.GetNumberOfTriangles()));
+  std::vector<float> xyz;
+  std::vector<unsigned int> indices(3 * static_cast<size_t>(rays.GetNumberOfTriangles()));
   size_t at = 0;
   for (int32_t k = 0; k < static_cast<int32_t>(meshes.size()); ++k)
   {
+    const unsigned int base = static_cast<unsigned int>(xyz.size() / 3);
+    for (const glm::dvec3& point : meshes[k].Points)
+    {
+      const glm::dvec3 p = point - center;
+      xyz.insert(
+        xyz.end(), { static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z) });
+    }
     const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
     for (int32_t g = first; g < end; ++g)
     {
       for (const uint32_t v : rays.TriangleVertices(g))
       {
-        const glm::dvec3 p = meshes[k].Points[v] - center;
-        xyz[at++] = static_cast<float>(p.x);
-        xyz[at++] = static_cast<float>(p.y);
-        xyz[at++] = static_cast<float>(p.z);
+        indices[at++] = base + v;
       }
     }
   }
@@ -83,12 +90,12 @@ bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
   {
     this->Vertices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->Vertices->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+    this->Indices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->Indices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
   }
-  if (xyz.empty() || !this->Vertices->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
-  {
-    return false;
-  }
-  return true;
+  return !xyz.empty() && !indices.empty() &&
+    this->Vertices->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer) &&
+    this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
 }
 
 //------------------------------------------------------------------------------
@@ -177,13 +184,15 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
     this->Array->Bind();
     this->Array->AddAttributeArray(
       program, this->Vertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    this->Indices->Bind(); // (the element buffer binding belongs to the vertex array)
     for (const int32_t k : meshes)
     {
       const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
       if (end > first)
       {
         program->SetUniformi("firstTriangle", first);
-        glDrawArrays(GL_TRIANGLES, 3 * first, 3 * (end - first));
+        glDrawElements(GL_TRIANGLES, 3 * (end - first), GL_UNSIGNED_INT,
+          reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<size_t>(first)));
       }
     }
     this->Array->Release();
@@ -220,6 +229,11 @@ void vtkBlinnPhongPixelTriangles::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->Vertices->ReleaseGraphicsResources();
     this->Vertices = nullptr;
+  }
+  if (this->Indices)
+  {
+    this->Indices->ReleaseGraphicsResources();
+    this->Indices = nullptr;
   }
   this->Scene = 0;
   this->Size[0] = this->Size[1] = 0;

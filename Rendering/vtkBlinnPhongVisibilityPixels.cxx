@@ -3,6 +3,7 @@
 // from primary rays (see vtkBlinnPhongVisibilityStage.h).
 #include "vtkBlinnPhongVisibilityBatch.h"
 #include "vtkBlinnPhongVisibilityStage.h"
+#include "vtkShadingShadowCulling.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
@@ -66,7 +67,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       std::vector<glm::dvec3> origins(w), directions(w);
       std::vector<vtkShadingCore::PrimaryHit> hits(w);
       std::vector<int> column(w);
-      long long found = 0, unshadowed = 0; // this task's points (one atomic add per task)
+      // This task's points, rasterized ones, and those no shadow reaches (one atomic add each).
+      long long found = 0, drawn = 0, unshadowed = 0;
       for (vtkIdType r = r0; r < r1; ++r)
       {
         // Row j of layer r / h: the opaque meshes, or one translucent mesh.
@@ -85,7 +87,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
           }
           if (ids && shadowsOnly && rays.IsShadowFree(static_cast<int32_t>(ids[i] - 1)))
           {
-            ++unshadowed;
+            ++unshadowed; // on a triangle no shadow reaches: its 1s stay
+            ++drawn;
             continue;
           }
           const double x = 2.0 * (i + 0.5) / w - 1.0;
@@ -110,11 +113,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
             hits[k] = rays.HitOnTriangle(
               static_cast<int32_t>(ids[column[k]] - 1), origins[k], directions[k]);
           }
-          rasterPoints += static_cast<long long>(n);
-          rasterPoints += unshadowed;
-          shadowFree += unshadowed;
-          found += unshadowed;
-          unshadowed = 0;
+          drawn += static_cast<long long>(n);
         }
         else
         {
@@ -123,6 +122,13 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
         }
         for (size_t k = 0; k < n; ++k)
         {
+          if (ids && shadowsOnly &&
+            rays.IsShadowFree(static_cast<int32_t>(ids[column[k]] - 1),
+              vtkShadingCore::ShadowCulling::Cell(hits[k].B)))
+          {
+            ++unshadowed; // in a cell of its triangle that no shadow reaches
+            continue;
+          }
           if (hits[k].Mesh >= 0)
           {
             const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
@@ -132,7 +138,9 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
           }
         }
       }
-      points += found;
+      points += found + unshadowed;
+      rasterPoints += drawn;
+      shadowFree += unshadowed;
     });
   counters.RasterPoints += rasterPoints;
   counters.ShadowFreePoints += shadowFree;

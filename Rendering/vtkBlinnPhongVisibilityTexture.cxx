@@ -49,6 +49,18 @@ bool vtkBlinnPhongVisibilityTexture::Upload(vtkOpenGLRenderWindow* win,
   }
   this->Deactivate();
   this->Data = nullptr;
+  if (this->Texture->GetContext() == win && this->Size == data.size() && this->Buffer->Bind())
+  {
+    // The same size in the same context: the buffer's storage is rewritten in place (no new
+    // allocation, and the texture stays attached to it).
+    glBufferSubData(
+      GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data());
+    this->Buffer->Release();
+    this->Data = &data;
+    this->Stamp = stamp;
+    return true;
+  }
+  this->Size = 0;
   this->Texture->SetContext(win);
   if (!this->Buffer->Upload(data, vtkOpenGLBufferObject::TextureBuffer) ||
     !this->Texture->CreateTextureBuffer(
@@ -60,6 +72,7 @@ bool vtkBlinnPhongVisibilityTexture::Upload(vtkOpenGLRenderWindow* win,
   }
   this->Data = &data;
   this->Stamp = stamp;
+  this->Size = data.size();
   return true;
 }
 
@@ -97,6 +110,7 @@ void vtkBlinnPhongVisibilityTexture::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Deactivate();
   this->Data = nullptr;
+  this->Size = 0;
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(w);

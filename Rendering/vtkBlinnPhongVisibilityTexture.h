@@ -50,6 +50,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Texture;
   const std::vector<float>* Data = nullptr; // what the texture holds, its stamp
   unsigned long long Stamp = 0;
+  size_t Size = 0; // values the buffer's storage holds (0: none yet)
   bool Active = false;
 };
 

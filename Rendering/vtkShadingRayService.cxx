@@ -285,11 +285,11 @@ struct OcclusionTarget
 // The occlusion rays of one shading point, in order: one towards each light that casts a shadow
 // and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, target)` gets each
 // finite ray (re-centred frame); non-finite rays are counted in `skipped` and not emitted (their
-// point stays unshadowed). `unblocked`: the point's triangle's row of shadow culling (one flag
-// per light; null: none), whose lights need no ray.
+// point stays unshadowed). `unblocked`: the point's triangle's row of shadow culling (one cell
+// mask per light; null: none): a light whose mask covers the point's cell needs no ray.
 template <typename Emit>
 void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm::dvec3& center,
-  const ShadePoint& sp, uint32_t point, const uint8_t* unblocked, RayCounts& counts, Emit&& emit)
+  const ShadePoint& sp, uint32_t point, const uint32_t* unblocked, RayCounts& counts, Emit&& emit)
 {
   const glm::dvec3 pLocal = sp.P - center;
   // The point's error bound covers its own arithmetic, but Embree's float triangle test at a
@@ -324,7 +324,9 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
       }
-      if (unblocked && unblocked[li])
+      if (unblocked &&
+        (unblocked[li] == ShadowCulling::AllCells ||
+          (sp.Cell >= 0 && sp.Cell < 32 && ShadowCulling::Covers(unblocked[li], sp.Cell))))
       {
         ++counts.Culled; // nothing can block it: visible
         continue;
@@ -404,7 +406,7 @@ void RayService::ComputeVisibility(
   for (size_t i = 0; i < n; ++i)
   {
     const int32_t tri = points[i].Triangle;
-    const uint8_t* row = tri >= 0 && static_cast<size_t>(tri) < culled
+    const uint32_t* row = tri >= 0 && static_cast<size_t>(tri) < culled
       ? in.Unblocked.data() + static_cast<size_t>(tri) * lights
       : nullptr;
     EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i), row, counts,

@@ -79,6 +79,8 @@ struct ShadePoint
   /// The triangle (in the concatenated list) the point lies on, for shadow culling; -1 for a
   /// point that is not on one triangle (a vertex).
   int32_t Triangle = -1;
+  /// The cell of that triangle the point lies in (vtkShadingShadowCulling.h); -1: unknown.
+  int32_t Cell = -1;
 };
 
 /// Rays cast by one caller (each thread keeps its own and adds them up).
@@ -231,7 +233,8 @@ public:
    * - CullAllShadows(): both, serially (the CPU reference and tests).
    * - ReleaseShadowCulling(): forgets it all (every shadow ray is cast again).
    * - IsShadowFree(t): every light that casts shadows reaches every point of t unblocked (its
-   *   points need no shadow ray at all).
+   *   points need no shadow ray at all); IsShadowFree(t, cell): every point of that cell of t
+   *   (ShadowCulling::Cell of its barycentrics).
    */
   bool IsShadowCullingStale() const;
   bool PrepareShadowCulling();
@@ -239,6 +242,7 @@ public:
   void CullAllShadows();
   void ReleaseShadowCulling();
   bool IsShadowFree(int32_t global) const;
+  bool IsShadowFree(int32_t global, int cell) const;
   int GetNumberOfShadowCullings() const; ///< PrepareShadowCulling calls that classified anew
   size_t GetShadowCullingMemory() const;
   ///@}

@@ -82,7 +82,7 @@ void RayService::CullShadows(int32_t begin, int32_t end) const
   const double reach = 2.0 * in.Diagonal;
   for (int32_t t = begin; t < end; ++t)
   {
-    bool all = true;
+    uint32_t all = ShadowCulling::AllCells;
     for (size_t li = 0; li < nl; ++li)
     {
       const BlinnPhongLight& light = lights[li];
@@ -91,13 +91,13 @@ void RayService::CullShadows(int32_t begin, int32_t end) const
         continue; // casts no shadow ray
       }
       const double len = glm::length(light.ToLight);
-      const bool unblocked = light.Positional
-        ? in.Culler.Unblocked(t, light.Position - in.Center, true, 0.0)
-        : len > 0.0 && in.Culler.Unblocked(t, light.ToLight / len, false, reach);
-      in.Unblocked[static_cast<size_t>(t) * nl + li] = unblocked ? 1 : 0;
-      all = all && unblocked;
+      const uint32_t cells = light.Positional
+        ? in.Culler.Classify(t, light.Position - in.Center, true, 0.0)
+        : (len > 0.0 ? in.Culler.Classify(t, light.ToLight / len, false, reach) : 0u);
+      in.Unblocked[static_cast<size_t>(t) * nl + li] = cells;
+      all &= cells;
     }
-    in.ShadowFree[t] = all ? 1 : 0;
+    in.ShadowFree[t] = all;
   }
 }
 
@@ -120,7 +120,14 @@ bool RayService::IsShadowFree(int32_t global) const
 {
   const Internals& in = *this->Internal;
   return global >= 0 && static_cast<size_t>(global) < in.ShadowFree.size() &&
-    in.ShadowFree[global] != 0;
+    in.ShadowFree[global] == ShadowCulling::AllCells;
+}
+
+bool RayService::IsShadowFree(int32_t global, int cell) const
+{
+  const Internals& in = *this->Internal;
+  return global >= 0 && static_cast<size_t>(global) < in.ShadowFree.size() && cell >= 0 &&
+    cell < 32 && ShadowCulling::Covers(in.ShadowFree[global], cell);
 }
 
 int RayService::GetNumberOfShadowCullings() const
@@ -131,7 +138,7 @@ int RayService::GetNumberOfShadowCullings() const
 size_t RayService::GetShadowCullingMemory() const
 {
   const Internals& in = *this->Internal;
-  return in.Culler.GetMemory() + in.Unblocked.capacity() + in.ShadowFree.capacity() +
+  return in.Culler.GetMemory() + (in.Unblocked.capacity() + in.ShadowFree.capacity()) * 4 +
     in.CullingKey.capacity() * sizeof(double);
 }
 

@@ -35,13 +35,14 @@ struct RayService::Internals
   bool Transmission = false;     // some mesh has Opacity < 1
   bool FilterSupported = true;   // this Embree calls filter functions
   // Shadow culling: the hierarchy (of this scene, when Culler.GetNumberOfTriangles() matches),
-  // the lights it classified (CullingKey), and per (triangle, light) 1 = no ray can be blocked
-  // (Unblocked, triangle-major), per triangle 1 = so for every shadowing light (ShadowFree).
+  // the lights it classified (CullingKey), and per (triangle, light) the cells no ray of which
+  // can be blocked (Unblocked, triangle-major; ShadowCulling::Classify's masks), per triangle
+  // those cells for every shadowing light (ShadowFree).
   ShadowCulling Culler;
   bool CullerBuilt = false;
   std::vector<double> CullingKey;
-  mutable std::vector<uint8_t> Unblocked;
-  mutable std::vector<uint8_t> ShadowFree;
+  mutable std::vector<uint32_t> Unblocked;
+  mutable std::vector<uint32_t> ShadowFree;
   int Cullings = 0;
 
   void Report(const std::string& message) const
@@ -77,8 +78,8 @@ struct RayService::Internals
   {
     this->CullerBuilt = false;
     std::vector<double>().swap(this->CullingKey);
-    std::vector<uint8_t>().swap(this->Unblocked);
-    std::vector<uint8_t>().swap(this->ShadowFree);
+    std::vector<uint32_t>().swap(this->Unblocked);
+    std::vector<uint32_t>().swap(this->ShadowFree);
   }
   double AODistance() const
   {

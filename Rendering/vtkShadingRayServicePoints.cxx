@@ -53,6 +53,7 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   sp.Error = InterpolationErrorBound(q, third);
   sp.Key = PositionKey(sp.P, 1); // by position: the same for any numbering of the meshes
   sp.Triangle = global;
+  sp.Cell = ShadowCulling::Cell(third);
   return sp;
 }
 
@@ -105,6 +106,7 @@ ShadePoint RayService::FragmentShadePoint(
   sp.Error = InterpolationErrorBound(q, b);
   sp.Key = key;
   sp.Triangle = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
+  sp.Cell = ShadowCulling::Cell(b);
   return sp;
 }
 

@@ -100,12 +100,23 @@ void ShadowCulling::Build(const std::vector<glm::dvec3>& corners)
   // at most 6 eps |p|, plus rounding), and float ray directions and Embree's float triangle
   // test add a few eps more over the scene: 64 eps of the scene's magnitude covers them all.
   this->Margin = 64.0 * FloatEps * magnitude;
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+  for (int32_t t : this->Order)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo = glm::min(lo, this->Corners[3 * size_t(t) + k]);
+      hi = glm::max(hi, this->Corners[3 * size_t(t) + k]);
+    }
+  }
+  this->Extent = this->Order.empty() ? 0.0 : glm::length(hi - lo);
   this->Nodes.clear();
   if (!this->Order.empty())
   {
     this->Nodes.reserve(2 * this->Order.size() / LeafSize + 1);
     this->BuildNode(0, static_cast<int32_t>(this->Order.size()), 0);
   }
+  std::vector<glm::dvec3>().swap(this->Centroids); // only the build needs them
 }
 
 int32_t ShadowCulling::BuildNode(int32_t begin, int32_t end, int depth)
@@ -206,19 +217,10 @@ bool ShadowCulling::Blocks(int32_t q, int32_t t, const Volume& v) const
   return true;
 }
 
-bool ShadowCulling::Unblocked(
-  int32_t t, const glm::dvec3& light, bool positional, double reach) const
+bool ShadowCulling::MakeVolume(
+  const glm::dvec3 tri[3], const glm::dvec3& light, bool positional, double reach, Volume& v) const
 {
-  if (t < 0 || t >= this->GetNumberOfTriangles() || this->Nodes.empty() || !Finite(light))
-  {
-    return false;
-  }
-  const glm::dvec3 a = this->Corners[3 * size_t(t)], b = this->Corners[3 * size_t(t) + 1],
-                   c = this->Corners[3 * size_t(t) + 2];
-  if (!Finite(a) || !Finite(b) || !Finite(c))
-  {
-    return false;
-  }
+  const glm::dvec3 &a = tri[0], &b = tri[1], &c = tri[2];
   const glm::dvec3 n = glm::cross(b - a, c - a);
   const double len = glm::length(n);
   // A degenerate or needle triangle has no trustworthy plane.
@@ -226,10 +228,9 @@ bool ShadowCulling::Unblocked(
   {
     return false;
   }
-  Volume v;
   v.N = n / len;
   const double h = positional ? glm::dot(v.N, light - a) : glm::dot(v.N, light);
-  // A light in (or grazing) T's plane: rays skim the surface; trace them.
+  // A light in (or grazing) the plane: rays skim the surface; trace them.
   if (positional ? !(std::fabs(h) > 4.0 * this->Margin) : !(std::fabs(h) > 1e-6))
   {
     return false;
@@ -240,11 +241,10 @@ bool ShadowCulling::Unblocked(
   }
   v.D = glm::dot(v.N, a);
   v.Coplanar = 2.0 * FloatEps * std::max({ MaxAbs(a), MaxAbs(b), MaxAbs(c) });
-  const glm::dvec3 tri[3] = { a, b, c };
-  v.NV = 3;
+  v.NV = v.NE = v.NF = 0;
   for (int k = 0; k < 3; ++k)
   {
-    v.V[k] = tri[k];
+    v.V[v.NV++] = tri[k];
     v.Edge[v.NE++] = tri[(k + 1) % 3] - tri[k];
   }
   for (int k = 0; k < 3; ++k)
@@ -281,13 +281,20 @@ bool ShadowCulling::Unblocked(
   }
   v.Lo -= glm::dvec3(this->Margin);
   v.Hi += glm::dvec3(this->Margin);
+  return true;
+}
+
+int ShadowCulling::Blockers(int32_t t, const Volume& v, int32_t* found, int most) const
+{
   // Depth-first over the nodes whose box no plane of the volume separates.
+  int count = 0;
   int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
   while (top > 0)
   {
-    const Node& node = this->Nodes[stack[--top]];
+    const int32_t index = stack[--top];
+    const Node& node = this->Nodes[index];
     if (glm::any(glm::greaterThan(node.Lo, v.Hi)) || glm::any(glm::lessThan(node.Hi, v.Lo)))
     {
       continue;
@@ -296,7 +303,7 @@ bool ShadowCulling::Unblocked(
     BoxRange(v.N, node.Lo, node.Hi, mn, mx);
     if (mx - v.D <= v.Coplanar)
     {
-      continue; // on or behind T's plane
+      continue; // on or behind the base plane
     }
     bool outside = false;
     for (int f = 0; f < v.NF && !outside; ++f)
@@ -314,19 +321,92 @@ bool ShadowCulling::Unblocked(
       {
         if (this->Blocks(this->Order[i], t, v))
         {
-          return false;
+          if (count == most)
+          {
+            return -1;
+          }
+          found[count++] = this->Order[i];
         }
       }
       continue;
     }
     if (top + 2 > 128)
     {
-      return false; // deeper than the hierarchy can be: unsure
+      return -1; // deeper than the hierarchy can be: unsure
     }
     stack[top++] = node.Start;
-    stack[top++] = static_cast<int32_t>(&node - this->Nodes.data()) + 1;
+    stack[top++] = index + 1;
   }
-  return true;
+  return count;
+}
+
+bool ShadowCulling::Unblocked(
+  int32_t t, const glm::dvec3& light, bool positional, double reach) const
+{
+  if (t < 0 || t >= this->GetNumberOfTriangles() || this->Nodes.empty() || !Finite(light))
+  {
+    return false;
+  }
+  const glm::dvec3* tri = &this->Corners[3 * size_t(t)];
+  Volume v;
+  int32_t none;
+  return Finite(tri[0]) && Finite(tri[1]) && Finite(tri[2]) &&
+    this->MakeVolume(tri, light, positional, reach, v) && this->Blockers(t, v, &none, 0) == 0;
+}
+
+int ShadowCulling::Cell(const double b[3])
+{
+  const double x = 4.0 * b[1], y = 4.0 * b[2];
+  const int i = std::min(3, std::max(0, static_cast<int>(std::floor(x))));
+  const int j = std::min(3 - i, std::max(0, static_cast<int>(std::floor(y))));
+  const bool upper = i + j <= 2 && (x - i) + (y - j) > 1.0;
+  return (upper ? 16 : 0) + 4 * i + j;
+}
+
+uint32_t ShadowCulling::Classify(
+  int32_t t, const glm::dvec3& light, bool positional, double reach) const
+{
+  if (t < 0 || t >= this->GetNumberOfTriangles() || this->Nodes.empty() || !Finite(light))
+  {
+    return 0u;
+  }
+  const glm::dvec3* tri = &this->Corners[3 * size_t(t)];
+  Volume v;
+  if (!Finite(tri[0]) || !Finite(tri[1]) || !Finite(tri[2]) ||
+    !this->MakeVolume(tri, light, positional, reach, v))
+  {
+    return 0u;
+  }
+  int32_t none;
+  if (this->Blockers(t, v, &none, 0) == 0)
+  {
+    return AllCells;
+  }
+  const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
+    glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
+  if (!(longest > this->Extent / 64.0))
+  {
+    return 0u;
+  }
+  // Each cell of the 4 x 4 grid (its volume lies inside the triangle's).
+  const glm::dvec3 e1 = (tri[1] - tri[0]) / 4.0, e2 = (tri[2] - tri[0]) / 4.0;
+  uint32_t mask = 0u;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; i + j < 4; ++j)
+    {
+      for (int upper = 0; upper < (i + j <= 2 ? 2 : 1); ++upper)
+      {
+        const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
+        const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
+        Volume cv;
+        const bool clear = this->MakeVolume(cell, light, positional, reach, cv) &&
+          this->Blockers(t, cv, &none, 0) == 0;
+        mask |= clear ? 1u << (16 * upper + 4 * i + j) : 0u;
+      }
+    }
+  }
+  return mask;
 }
 
 size_t ShadowCulling::GetMemory() const

@@ -53,6 +53,21 @@ public:
    */
   bool Unblocked(int32_t t, const glm::dvec3& light, bool positional, double reach) const;
 
+  ///@{
+  /**
+   * The same per cell: a triangle is cut into Cells (16) sub-triangles of its barycentric 4 x 4
+   * grid, and bit Cell(b) of the mask says that no ray from a point with barycentrics b can be
+   * blocked (AllCells: the whole triangle). Cells are classified only for a large triangle
+   * (longest edge above 1/64 of the scene's diagonal) that is blocked as a whole.
+   */
+  static constexpr uint32_t AllCells = 0xFFFFFFFFu;
+  uint32_t Classify(int32_t t, const glm::dvec3& light, bool positional, double reach) const;
+  /// The cell (0..31, of which 16 are used) of barycentrics b (b[1], b[2] on the edges from
+  /// corner 0); values rounded just outside the triangle go to the nearest cell.
+  static int Cell(const double b[3]);
+  static bool Covers(uint32_t mask, int cell) { return mask == AllCells || ((mask >> cell) & 1u); }
+  ///@}
+
   /// Bytes held (corners and hierarchy).
   size_t GetMemory() const;
 
@@ -65,13 +80,19 @@ private:
   };
   struct Volume;
   int32_t BuildNode(int32_t begin, int32_t end, int depth);
+  bool MakeVolume(const glm::dvec3 tri[3], const glm::dvec3& light, bool positional, double reach,
+    Volume& v) const;
   bool Blocks(int32_t q, int32_t t, const Volume& v) const;
+  /// The triangles that may block v (at most `most` of them into `found`; -1 when there are
+  /// more, or when unsure): 0 means that nothing can.
+  int Blockers(int32_t t, const Volume& v, int32_t* found, int most) const;
 
   std::vector<glm::dvec3> Corners;
   std::vector<int32_t> Order; // triangles with finite corners, in leaf order
   std::vector<glm::dvec3> Centroids;
   std::vector<Node> Nodes;
   double Margin = 0.0; // larger than any ray origin's offset and the float tests' rounding
+  double Extent = 0.0; // the diagonal of the triangles' box
 };
 
 } // namespace vtkShadingCore

@@ -16,10 +16,11 @@
  * machine may be shared).
  *
  * Usage: vtkshading-bench-cache [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ]
- *                              [--no-raster]
+ *                              [--no-raster] [--no-culling]
  *   --only face|vertex|fragment: that frequency alone (e.g. to profile it).
  *   --no-raster: Fragment points from CPU primary rays (SetRasterShadingPoints(0)), as before
  *   the rasterizer gave them.
+ *   --no-culling: every shadow ray cast (SetShadowCulling(0)), as before shadow culling.
  *   --quick: 320x180, theta 40, 2 rounds, 1 run (the CTest smoke test). Run under xvfb-run -a.
  */
 #include "vtkBlinnPhongPass.h"
@@ -65,6 +66,7 @@ struct Options
   int W = 1920, H = 1080, Theta = 280, Rounds = 20, Runs = 3;
   int Only = -1; // a frequency, or -1: all
   bool Raster = true;
+  bool Culling = true;
 };
 
 // One window of the benchmark scene with its own pass (and so its own cache).
@@ -77,6 +79,7 @@ struct View
   View(const Options& o, int frequency, bool shadows)
   {
     this->Pass->SetRasterShadingPoints(o.Raster);
+    this->Pass->SetShadowCulling(o.Culling);
     vtkNew<vtkSphereSource> sphere;
     sphere->SetThetaResolution(o.Theta);
     sphere->SetPhiResolution(o.Theta / 2);
@@ -174,6 +177,10 @@ bool Parse(int argc, char** argv, Options& o)
     {
       o.Raster = false;
     }
+    else if (!std::strcmp(argv[i], "--no-culling"))
+    {
+      o.Culling = false;
+    }
     else if (!std::strcmp(argv[i], "--runs") && more)
     {
       o.Runs = std::max(1, std::atoi(argv[++i]));
@@ -194,7 +201,7 @@ int main(int argc, char** argv)
   {
     std::fprintf(stderr,
       "usage: %s [--quick] [--size WxH] [--rounds N] [--runs R] [--only FREQ] "
-      "[--no-raster]\n",
+      "[--no-raster] [--no-culling]\n",
       argv[0]);
     return 2;
   }
@@ -211,11 +218,12 @@ int main(int argc, char** argv)
       continue;
     }
     std::vector<double> shadowRatio, controlRatio;
-    std::vector<double> rays, cached, primary, rasterized, stage;
+    std::vector<double> rays, cached, primary, rasterized, stage, culled;
     for (int run = 0; run < o.Runs; ++run)
     {
       View plain(o, f, false), shadowed(o, f, true), control(o, f, false);
       std::vector<double> a, s, c;
+      double firstCulling = -1.0;
       for (int round = -3; round < o.Rounds; ++round)
       {
         // The order rotates round by round, so that no window always comes first.
@@ -227,6 +235,10 @@ int main(int argc, char** argv)
           t[v == &plain ? 0 : (v == &shadowed ? 1 : 2)] = v->Frame();
         }
         const double ta = t[0], ts = t[1], tc = t[2];
+        if (firstCulling < 0.0)
+        {
+          firstCulling = shadowed.Pass->GetLastShadowCullingTime();
+        }
         if (round >= 0)
         {
           a.push_back(ta);
@@ -238,6 +250,7 @@ int main(int argc, char** argv)
           rasterized.push_back(
             double(shadowed.Pass->GetNumberOfRasterizedShadingPointsLastFrame()));
           stage.push_back(1e3 * shadowed.Pass->GetLastRayTime());
+          culled.push_back(double(shadowed.Pass->GetNumberOfCulledShadowRaysLastFrame()));
         }
       }
       shadowRatio.push_back(Median(s) / Median(a));
@@ -250,6 +263,10 @@ int main(int argc, char** argv)
         static_cast<long long>(shadowed.Pass->GetNumberOfShaderBuilds()),
         static_cast<long long>(control.Pass->GetNumberOfShaderBuilds()));
       ok = ok && shadowed.Pass->GetNumberOfBVHBuilds() == 1;
+      // The orbit moves only the camera: the lights are classified once.
+      ok = ok && shadowed.Pass->GetNumberOfShadowCullings() == (o.Culling ? 1 : 0);
+      std::printf("           shadow culling: %lld classification(s), the first %.1f ms\n",
+        static_cast<long long>(shadowed.Pass->GetNumberOfShadowCullings()), 1e3 * firstCulling);
     }
     auto range = [](const std::vector<double>& v)
     {
@@ -258,10 +275,11 @@ int main(int argc, char** argv)
     };
     std::printf("%-8s shadows / no shadows: %.3f (runs %s); A/A control %.3f (runs %s); "
                 "rays per orbit frame %.0f (median; %.0f primary), cached points %.0f, "
-                "rasterized points %.0f; visibility stage %.1f ms (median)\n",
+                "rasterized points %.0f, culled shadow rays %.0f; visibility stage %.1f ms "
+                "(median)\n",
       vtkBlinnPhongPass::GetFrequencyAsString(f), Median(shadowRatio), range(shadowRatio).c_str(),
       Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(primary),
-      Median(cached), Median(rasterized), Median(stage));
+      Median(cached), Median(rasterized), Median(culled), Median(stage));
   }
   std::printf("load average at the end: %s\n", LoadAverage().c_str());
   vtkshade::CloseDisplay(display);
