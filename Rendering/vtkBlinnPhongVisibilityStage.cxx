@@ -86,9 +86,13 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   {
     return counters;
   }
-  this->CullShadows(options.CullShadows, counters);
   const auto t0 = Clock::now();
   const size_t values = this->LayOut(ren, plan);
+  // Culling serves points on one triangle: Fragment's, and Face's (Vertex's have none).
+  this->CullShadows(options.CullShadows,
+    std::any_of(this->Layouts.begin(), this->Layouts.end(),
+      [](const PropLayout& l) { return l.Kind != Layout::Vertex; }),
+    counters);
   if (values > static_cast<size_t>(std::numeric_limits<int>::max()))
   {
     vtkErrorWithObjectMacro(owner, << "The visibility buffer would need " << values
@@ -113,6 +117,7 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   }
   else
   {
+    this->Rays->PrepareFacing(); // the per-frame side tests read a table
     for (size_t k = 0; k < this->Traced.size(); ++k)
     {
       if (this->Layouts[k].Kind == Layout::Triangle)
@@ -235,13 +240,18 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
 
 //------------------------------------------------------------------------------
 // Shadow culling: the (triangle, light) pairs no ray of which can be blocked, classified in
-// parallel when the geometry or the lights' geometry changed (else kept), or forgotten when off.
-void vtkBlinnPhongVisibilityStage::CullShadows(bool enabled, Counters& counters)
+// parallel when a frame `needs` them and the geometry or the lights' geometry changed (else
+// kept, also through frames that do not need them), or forgotten when off.
+void vtkBlinnPhongVisibilityStage::CullShadows(bool enabled, bool needed, Counters& counters)
 {
   vtkShadingCore::RayService& rays = *this->Rays;
   if (!enabled)
   {
     rays.ReleaseShadowCulling();
+    return;
+  }
+  if (!needed)
+  {
     return;
   }
   const auto t0 = Clock::now();
@@ -384,29 +394,31 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
   const int32_t last = rays.GetEndTriangle(static_cast<int32_t>(mesh));
   const vtkIdType npts = this->Traced[mesh].Data->GetNumberOfPoints();
-  std::vector<unsigned char> sides(static_cast<size_t>(npts), 0);
-  std::vector<glm::dvec3> fallback(static_cast<size_t>(npts), glm::dvec3(0.0, 0.0, 1.0));
-  // Which side of each triangle faces the eye (in parallel), then the sides of its vertices.
-  std::vector<unsigned char> away(static_cast<size_t>(last - first));
+  // Which side of each triangle faces the eye (in parallel), then the sides of its vertices and
+  // one triangle of each (its face normal is the fallback of a zero vertex normal, needed only
+  // for the points traced). The scratch vectors are kept between frames.
+  std::vector<unsigned char>& away = this->Scratch.Away;
+  std::vector<unsigned char>& sides = this->Scratch.Sides;
+  std::vector<int32_t>& some = this->Scratch.SomeTriangle;
+  away.resize(static_cast<size_t>(last - first));
+  sides.assign(static_cast<size_t>(npts), 0);
+  some.resize(static_cast<size_t>(npts));
   vtkSMPTools::For(first, last,
     [&](vtkIdType t0, vtkIdType t1)
     {
       for (vtkIdType t = t0; t < t1; ++t)
       {
-        away[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 1 : 0;
+        away[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 2 : 1;
       }
     });
   const vtkShadingCore::ReferenceMesh& m = rays.GetScene().Meshes[mesh];
-  for (int32_t t = first; t < last; ++t)
+  for (int32_t t = 0; t < last - first; ++t)
   {
-    const std::array<uint32_t, 3> c = rays.TriangleVertices(t);
-    for (uint32_t v : c)
+    const glm::u32vec3& c = m.Triangles[t];
+    for (const uint32_t v : { c.x, c.y, c.z })
     {
-      if (sides[v] == 0)
-      {
-        fallback[v] = vtkShadingCore::FaceNormal(m, glm::u32vec3(c[0], c[1], c[2]));
-      }
-      sides[v] |= away[t - first] ? 2 : 1;
+      some[v] = sides[v] == 0 ? t : some[v];
+      sides[v] |= away[t];
     }
   }
   float* base = this->Values.data() + this->Layouts[mesh].Offset;
@@ -428,8 +440,9 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
       for (vtkIdType i = i0; i < i1; ++i)
       {
         const size_t p = missing[i], v = p / 2;
+        const glm::dvec3 fallback = vtkShadingCore::FaceNormal(m, m.Triangles[some[v]]);
         batch.Add(rays.VertexShadePoint(
-                    static_cast<int32_t>(mesh), static_cast<uint32_t>(v), p % 2 == 1, fallback[v]),
+                    static_cast<int32_t>(mesh), static_cast<uint32_t>(v), p % 2 == 1, fallback),
           slot(p));
       }
     });

@@ -138,7 +138,7 @@ private:
     vtkRenderer* renderer, std::vector<double>& opacities);
   bool UpdateScene(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan,
     const Lighting& lighting, Counters& counters, vtkObject* owner);
-  void CullShadows(bool enabled, Counters& counters);
+  void CullShadows(bool enabled, bool needed, Counters& counters);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
   void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
   bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16]);
@@ -166,6 +166,12 @@ private:
   unsigned long long UploadStamp = 0;
   unsigned long long ValuesStamp = 0;
   bool ValuesChanged = false;
+  struct
+  {
+    std::vector<unsigned char> Away;   // per triangle: 1 faces the eye, 2 faces away
+    std::vector<unsigned char> Sides;  // per vertex: the sides (1, 2) its triangles use
+    std::vector<int32_t> SomeTriangle; // per vertex: one of its triangles (in its mesh)
+  } Scratch;                           // TraceVertices', kept between frames
   int Stride = 0;
   int Viewport[4] = { 0, 0, 0, 0 };       // x, y, width, height of the traced pixels
   vtkBlinnPhongVisibilityTexture Texture; // the frame's buffer on the GPU

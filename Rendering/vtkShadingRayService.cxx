@@ -161,6 +161,7 @@ bool RayService::SetScene(const ReferenceScene& scene)
   Internals& in = *this->Internal;
   in.ReleaseScene();
   in.ForgetShadowCulling();
+  std::vector<Internals::Facing>().swap(in.Facings);
   in.Data = scene;
   in.TriMesh.clear();
   in.TriLocal.clear();

@@ -161,7 +161,11 @@ public:
 
   /// Whether `eye` sees triangle `global`'s back at its centroid: FaceShadePoint(global, eye)'s
   /// N is then -Ng (the same arithmetic, without building the point; for per-frame side tests).
+  /// After PrepareFacing() (once per scene; not thread-safe) it reads each triangle's centroid
+  /// and face normal from a table (48 bytes a triangle, until the next SetScene) instead of
+  /// computing them.
   bool FacesAway(int32_t global, const glm::dvec3& eye) const;
+  void PrepareFacing();
 
   /**
    * The primary hit of a ray (world origin, unit direction) on triangle `global`, known to be

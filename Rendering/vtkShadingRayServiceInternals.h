@@ -44,6 +44,12 @@ struct RayService::Internals
   mutable std::vector<uint32_t> Unblocked;
   mutable std::vector<uint32_t> ShadowFree;
   int Cullings = 0;
+  // PrepareFacing's table: each triangle's face normal and centroid (FacesAway's arithmetic).
+  struct Facing
+  {
+    glm::dvec3 N, P;
+  };
+  std::vector<Facing> Facings;
 
   void Report(const std::string& message) const
   {

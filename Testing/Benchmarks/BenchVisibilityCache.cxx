@@ -263,8 +263,11 @@ int main(int argc, char** argv)
         static_cast<long long>(shadowed.Pass->GetNumberOfShaderBuilds()),
         static_cast<long long>(control.Pass->GetNumberOfShaderBuilds()));
       ok = ok && shadowed.Pass->GetNumberOfBVHBuilds() == 1;
-      // The orbit moves only the camera: the lights are classified once.
-      ok = ok && shadowed.Pass->GetNumberOfShadowCullings() == (o.Culling ? 1 : 0);
+      // The orbit moves only the camera: the lights are classified once (not at all at Vertex,
+      // whose points are on no one triangle).
+      ok = ok &&
+        shadowed.Pass->GetNumberOfShadowCullings() ==
+          (o.Culling && f != vtkBlinnPhongPass::VERTEX ? 1 : 0);
       std::printf("           shadow culling: %lld classification(s), the first %.1f ms\n",
         static_cast<long long>(shadowed.Pass->GetNumberOfShadowCullings()), 1e3 * firstCulling);
     }
