@@ -13,25 +13,30 @@
 #include "vtkType.h"
 #include "vtk_glew.h"
 
+#include <cstring>
+
 namespace
 {
-// Each fragment writes its triangle's concatenated index + 1 as four bytes (k / 255 stored in an
-// 8-bit normalized channel reads back as k exactly).
+// Each fragment writes its triangle's concatenated index + 1 as four bytes: each vertex of the
+// triangle carries them as a normalized RGBA8 attribute (k / 255 reads back as k exactly), flat.
+// (Not gl_PrimitiveID: llvmpipe's primitive-id path costs a third more than the draw itself.)
 const char* const kVertexShader = R"(//VTK::System::Dec
 in vec3 vertexMC;
+in vec4 triangleId;
+flat out vec4 idColor;
 uniform mat4 MCDCMatrix;
 void main()
 {
+  idColor = triangleId;
   gl_Position = MCDCMatrix * vec4(vertexMC, 1.0);
 }
 )";
 const char* const kFragmentShader = R"(//VTK::System::Dec
 //VTK::Output::Dec
-uniform int firstTriangle;
+flat in vec4 idColor;
 void main()
 {
-  uint id = uint(gl_PrimitiveID + firstTriangle) + 1u;
-  gl_FragData[0] = vec4(uvec4(id, id >> 8u, id >> 16u, id >> 24u) & uvec4(255u)) / 255.0;
+  gl_FragData[0] = idColor;
 }
 )";
 
@@ -57,32 +62,30 @@ vtkBlinnPhongPixelTriangles::vtkBlinnPhongPixelTriangles() = default;
 vtkBlinnPhongPixelTriangles::~vtkBlinnPhongPixelTriangles() = default;
 
 //------------------------------------------------------------------------------
-// The scene's meshes as float vertices re-centred on the ray service's centre, one vertex per
-// point (the meshes one after the other), and their triangles as indices in the concatenated
-// order (gl_PrimitiveID + the mesh's first triangle is the index). Indexed, so that each point
-// is transformed once, not once per triangle that uses it.
+// The scene's triangles as float vertices re-centred on the ray service's centre, three per
+// triangle in the concatenated order, each followed by the triangle's index + 1 as four bytes
+// (in the slot of a fourth float).
 bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
 {
   const auto& meshes = rays.GetScene().Meshes;
   const glm::dvec3 center = rays.GetCenter();
-  std::vector<float> xyz;
-  std::vector<unsigned int> indices(3 * static_cast<size_t>(rays.GetNumberOfTriangles()));
+  std::vector<float> data(12 * static_cast<size_t>(rays.GetNumberOfTriangles()));
   size_t at = 0;
   for (int32_t k = 0; k < static_cast<int32_t>(meshes.size()); ++k)
   {
-    const unsigned int base = static_cast<unsigned int>(xyz.size() / 3);
-    for (const glm::dvec3& point : meshes[k].Points)
-    {
-      const glm::dvec3 p = point - center;
-      xyz.insert(
-        xyz.end(), { static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z) });
-    }
     const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
     for (int32_t g = first; g < end; ++g)
     {
+      const uint32_t id = static_cast<uint32_t>(g) + 1u; // little-endian bytes: R is the lowest
+      const uint8_t bytes[4] = { uint8_t(id), uint8_t(id >> 8), uint8_t(id >> 16),
+        uint8_t(id >> 24) };
       for (const uint32_t v : rays.TriangleVertices(g))
       {
-        indices[at++] = base + v;
+        const glm::dvec3 p = meshes[k].Points[v] - center;
+        data[at++] = static_cast<float>(p.x);
+        data[at++] = static_cast<float>(p.y);
+        data[at++] = static_cast<float>(p.z);
+        std::memcpy(&data[at++], bytes, 4);
       }
     }
   }
@@ -90,12 +93,8 @@ bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
   {
     this->Vertices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->Vertices->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-    this->Indices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->Indices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
   }
-  return !xyz.empty() && !indices.empty() &&
-    this->Vertices->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer) &&
-    this->Indices->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  return !data.empty() && this->Vertices->Upload(data, vtkOpenGLBufferObject::ArrayBuffer);
 }
 
 //------------------------------------------------------------------------------
@@ -183,16 +182,15 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
     }
     this->Array->Bind();
     this->Array->AddAttributeArray(
-      program, this->Vertices, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-    this->Indices->Bind(); // (the element buffer binding belongs to the vertex array)
+      program, this->Vertices, "vertexMC", 0, 4 * sizeof(float), VTK_FLOAT, 3, false);
+    this->Array->AddAttributeArray(program, this->Vertices, "triangleId", 3 * sizeof(float),
+      4 * sizeof(float), VTK_UNSIGNED_CHAR, 4, true);
     for (const int32_t k : meshes)
     {
       const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
       if (end > first)
       {
-        program->SetUniformi("firstTriangle", first);
-        glDrawElements(GL_TRIANGLES, 3 * (end - first), GL_UNSIGNED_INT,
-          reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<size_t>(first)));
+        glDrawArrays(GL_TRIANGLES, 3 * first, 3 * (end - first));
       }
     }
     this->Array->Release();
@@ -229,11 +227,6 @@ void vtkBlinnPhongPixelTriangles::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->Vertices->ReleaseGraphicsResources();
     this->Vertices = nullptr;
-  }
-  if (this->Indices)
-  {
-    this->Indices->ReleaseGraphicsResources();
-    this->Indices = nullptr;
   }
   this->Scene = 0;
   this->Size[0] = this->Size[1] = 0;

@@ -13,7 +13,7 @@
  * its error bound (and so the ray offsets) is the one of a traced hit.
  *
  * The vertices (re-centred on the ray service's centre, as float, three per triangle) are
- * uploaded once per ray-traced scene; a frame draws each requested mesh with one glDrawElements.
+ * uploaded once per ray-traced scene; a frame draws each requested mesh with one glDrawArrays.
  * GL state is kept as it was (vtkOpenGLState's scoped values, the framebuffer bindings pushed
  * and popped). Private to the pass (not installed).
  */
@@ -61,7 +61,6 @@ private:
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> Target;
   vtkSmartPointer<vtkOpenGLBufferObject> Vertices;
-  vtkSmartPointer<vtkOpenGLBufferObject> Indices;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> Array;
   vtkOpenGLRenderWindow* Context = nullptr;
   unsigned long long Scene = 0; // the scene whose vertices are uploaded (0: none)

@@ -112,6 +112,7 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   const glm::dvec3 eye(cam->GetPosition()[0], cam->GetPosition()[1], cam->GetPosition()[2]);
   if (plan.Frequency == ShadingFrequency::Fragment)
   {
+    this->Rays->PrepareFacing(); // the points' face normals from a table
     this->TracePixels(ren, this->Cache.Acquire(Kind::Pixels, values / this->Stride, this->Stride),
       options.RasterPoints, counters);
   }

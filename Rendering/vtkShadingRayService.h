@@ -163,7 +163,7 @@ public:
   /// N is then -Ng (the same arithmetic, without building the point; for per-frame side tests).
   /// After PrepareFacing() (once per scene; not thread-safe) it reads each triangle's centroid
   /// and face normal from a table (48 bytes a triangle, until the next SetScene) instead of
-  /// computing them.
+  /// computing them, as FragmentShadePoint reads the normal.
   bool FacesAway(int32_t global, const glm::dvec3& eye) const;
   void PrepareFacing();
 

@@ -118,7 +118,8 @@ ShadePoint RayService::FragmentShadePoint(
   const double* b = hit.B;
   glm::dvec3 q[3];
   LocalCorners(m, tri, in.Center, q);
-  const glm::dvec3 fn = FaceNormal(m, tri);
+  const int32_t global = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
+  const glm::dvec3 fn = in.Facings.empty() ? FaceNormal(m, tri) : in.Facings[global].N;
   ShadePoint sp;
   sp.Mesh = hit.Mesh;
   sp.P = b[0] * m.Points[tri.x] + b[1] * m.Points[tri.y] + b[2] * m.Points[tri.z];
@@ -127,7 +128,7 @@ ShadePoint RayService::FragmentShadePoint(
   sp.Ng = fn;
   sp.Error = InterpolationErrorBound(q, b);
   sp.Key = key;
-  sp.Triangle = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
+  sp.Triangle = global;
   sp.Cell = ShadowCulling::Cell(b);
   return sp;
 }
