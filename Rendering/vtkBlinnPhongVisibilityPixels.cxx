@@ -60,6 +60,9 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   // Without AO, a pixel on a triangle no shadow can reach (shadow culling) keeps its 1s: no
   // point is rebuilt there.
   const bool shadowsOnly = !(rays.GetScene().AOSamples > 0 && rays.GetScene().Terms.Ambient);
+  const uint32_t* freeCells = shadowsOnly ? rays.GetShadowFreeCells() : nullptr;
+  const uint32_t triangles = static_cast<uint32_t>(rays.GetNumberOfTriangles());
+  using vtkShadingCore::ShadowCulling;
   const vtkIdType layers = static_cast<vtkIdType>(this->PixelLayers.size());
   counters.Rays += TraceInBlocks(rays, 0, h * layers,
     [&](VisibilityBatch& batch, vtkIdType r0, vtkIdType r1)
@@ -81,11 +84,11 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
         size_t n = 0;
         for (int i = 0; i < w; ++i)
         {
-          if (ids && ids[i] == 0)
+          if (ids && (ids[i] == 0 || ids[i] > triangles))
           {
             continue; // the rasterizer found nothing there
           }
-          if (ids && shadowsOnly && rays.IsShadowFree(static_cast<int32_t>(ids[i] - 1)))
+          if (ids && freeCells && freeCells[ids[i] - 1] == ShadowCulling::AllCells)
           {
             ++unshadowed; // on a triangle no shadow reaches: its 1s stay
             ++drawn;
@@ -122,9 +125,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
         }
         for (size_t k = 0; k < n; ++k)
         {
-          if (ids && shadowsOnly &&
-            rays.IsShadowFree(static_cast<int32_t>(ids[column[k]] - 1),
-              vtkShadingCore::ShadowCulling::Cell(hits[k].B)))
+          if (ids && freeCells && hits[k].Mesh >= 0 &&
+            ShadowCulling::Covers(freeCells[ids[column[k]] - 1], ShadowCulling::Cell(hits[k].B)))
           {
             ++unshadowed; // in a cell of its triangle that no shadow reaches
             continue;

@@ -247,6 +247,8 @@ public:
   void ReleaseShadowCulling();
   bool IsShadowFree(int32_t global) const;
   bool IsShadowFree(int32_t global, int cell) const;
+  /// IsShadowFree's table: per triangle, the mask of its shadow-free cells (null: none yet).
+  const uint32_t* GetShadowFreeCells() const;
   int GetNumberOfShadowCullings() const; ///< PrepareShadowCulling calls that classified anew
   size_t GetShadowCullingMemory() const;
   ///@}

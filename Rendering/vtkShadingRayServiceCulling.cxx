@@ -130,6 +130,14 @@ bool RayService::IsShadowFree(int32_t global, int cell) const
     cell < 32 && ShadowCulling::Covers(in.ShadowFree[global], cell);
 }
 
+const uint32_t* RayService::GetShadowFreeCells() const
+{
+  const Internals& in = *this->Internal;
+  return in.ShadowFree.size() == in.TriMesh.size() && !in.ShadowFree.empty()
+    ? in.ShadowFree.data()
+    : nullptr;
+}
+
 int RayService::GetNumberOfShadowCullings() const
 {
   return this->Internal->Cullings;

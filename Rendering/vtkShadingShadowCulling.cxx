@@ -354,15 +354,6 @@ bool ShadowCulling::Unblocked(
     this->MakeVolume(tri, light, positional, reach, v) && this->Blockers(t, v, &none, 0) == 0;
 }
 
-int ShadowCulling::Cell(const double b[3])
-{
-  const double x = 4.0 * b[1], y = 4.0 * b[2];
-  const int i = std::min(3, std::max(0, static_cast<int>(std::floor(x))));
-  const int j = std::min(3 - i, std::max(0, static_cast<int>(std::floor(y))));
-  const bool upper = i + j <= 2 && (x - i) + (y - j) > 1.0;
-  return (upper ? 16 : 0) + 4 * i + j;
-}
-
 uint32_t ShadowCulling::Classify(
   int32_t t, const glm::dvec3& light, bool positional, double reach) const
 {

@@ -32,6 +32,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -64,7 +66,14 @@ public:
   uint32_t Classify(int32_t t, const glm::dvec3& light, bool positional, double reach) const;
   /// The cell (0..31, of which 16 are used) of barycentrics b (b[1], b[2] on the edges from
   /// corner 0); values rounded just outside the triangle go to the nearest cell.
-  static int Cell(const double b[3]);
+  static int Cell(const double b[3])
+  {
+    const double x = 4.0 * b[1], y = 4.0 * b[2];
+    const int i = std::min(3, std::max(0, static_cast<int>(std::floor(x))));
+    const int j = std::min(3 - i, std::max(0, static_cast<int>(std::floor(y))));
+    const bool upper = i + j <= 2 && (x - i) + (y - j) > 1.0;
+    return (upper ? 16 : 0) + 4 * i + j;
+  }
   static bool Covers(uint32_t mask, int cell) { return mask == AllCells || ((mask >> cell) & 1u); }
   ///@}
 
