@@ -12,7 +12,8 @@
  * (RayService::HitOnTriangle), so no depth or position from the GPU enters the shading point:
  * its error bound (and so the ray offsets) is the one of a traced hit.
  *
- * The vertices (re-centred on the ray service's centre, as float, three per triangle) are
+ * The vertices (re-centred on the ray service's centre, as float, three per triangle, each with
+ * its triangle's id as a flat RGBA8 attribute: llvmpipe's gl_PrimitiveID path is slower) are
  * uploaded once per ray-traced scene; a frame draws each requested mesh with one glDrawArrays.
  * GL state is kept as it was (vtkOpenGLState's scoped values, the framebuffer bindings pushed
  * and popped). Private to the pass (not installed).

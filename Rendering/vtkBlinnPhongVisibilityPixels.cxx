@@ -56,7 +56,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   }
   const size_t stride = static_cast<size_t>(this->Stride);
   float* out = target.data();
-  std::atomic<long long> points(0), rasterPoints(0), shadowFree(0);
+  std::atomic<long long> points(0), rasterPoints(0);
   // Without AO, a pixel on a triangle no shadow can reach (shadow culling) keeps its 1s: no
   // point is rebuilt there.
   const bool shadowsOnly = !(rays.GetScene().AOSamples > 0 && rays.GetScene().Terms.Ambient);
@@ -142,10 +142,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       }
       points += found + unshadowed;
       rasterPoints += drawn;
-      shadowFree += unshadowed;
     });
   counters.RasterPoints += rasterPoints;
-  counters.ShadowFreePoints += shadowFree;
   if (table)
   {
     table->Valid = true;

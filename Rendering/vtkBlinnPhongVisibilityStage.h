@@ -18,6 +18,10 @@
  *   gets its own visibility), and each translucent mesh has a pixel layer of its own whose
  *   primary rays hit only it (per pixel, its nearest surface: the back faces of a closed
  *   translucent surface use the visibility of its front faces).
+ * - Shadow culling (Options::CullShadows): the ray service classifies which (triangle, light)
+ *   pairs, and cells of large triangles, no shadow ray can be blocked (in parallel, when the
+ *   geometry or the lights' geometry changed, for Face and Fragment frames); their rays are not
+ *   cast, and Fragment pixels on a shadow-free triangle or cell get no point.
  * - Traced in blocks of 256 points per thread (vtkSMPTools), uploaded as a buffer texture that
  *   every rewritten stage texelFetches; its size is checked against GL_MAX_TEXTURE_BUFFER_SIZE.
  *
@@ -84,7 +88,6 @@ public:
     int BVHBuilds = 0;          ///< 0 or 1
     int ShadowCullings = 0;     ///< 0 or 1: the (triangle, light) pairs were classified anew
     double ShadowCullingTime = 0.0;
-    long long ShadowFreePoints = 0; ///< Fragment points that needed no shadow ray at all
     double BVHBuildTime = 0.0;
     double RayTime = 0.0;
   };

@@ -364,3 +364,76 @@ TEST(ShadowCulling, RefusesWhatItCannotDecide)
   empty.Build({});
   EXPECT_FALSE(empty.Unblocked(0, dvec3(0.0, 0.0, 5.0), true, 0.0));
 }
+
+TEST(ShadowCulling, CellsTileTheTriangle)
+{
+  // Every point lies in the sub-triangle of its cell; 16 cells are used.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  uint32_t used = 0;
+  for (int n = 0; n < 20000; ++n)
+  {
+    double a = u(rng), b = u(rng);
+    if (n < 9)
+    {
+      a = 0.25 * (n % 3 + 1); // on cell boundaries
+      b = 0.25 * (n / 3);
+    }
+    if (a + b > 1.0)
+    {
+      a = 1.0 - a;
+      b = 1.0 - b;
+    }
+    const double bary[3] = { 1.0 - a - b, a, b };
+    const int cell = ShadowCulling::Cell(bary);
+    ASSERT_GE(cell, 0);
+    ASSERT_LT(cell, 32);
+    used |= 1u << cell;
+    const int upper = cell / 16, i = (cell % 16) / 4, j = cell % 4;
+    // The cell's corners in (a, b), and the point's barycentrics in it.
+    const double x = 4.0 * a - i, y = 4.0 * b - j;
+    const double eps = 1e-12;
+    if (upper)
+    {
+      EXPECT_LE(x, 1.0 + eps);
+      EXPECT_LE(y, 1.0 + eps);
+      EXPECT_GE(x + y, 1.0 - eps);
+    }
+    else
+    {
+      EXPECT_GE(x, -eps);
+      EXPECT_GE(y, -eps);
+      EXPECT_LE(x + y, 1.0 + eps);
+    }
+  }
+  EXPECT_EQ(__builtin_popcount(used), 16);
+  // Just outside the triangle (rounding): the nearest cell.
+  const double outside[3] = { 1.0 + 1e-12, -1e-12, 0.0 };
+  EXPECT_EQ(ShadowCulling::Cell(outside), 0);
+}
+
+TEST(ShadowCulling, CellsOfALargeTrianglePartlyInShadow)
+{
+  // A large ground triangle, and a small square hovering over one corner of it: the cells far
+  // from the square's shadow are free, those under it are not, and no shadowed point is in a
+  // free cell.
+  std::vector<dvec3> corners = { { 0, 0, 0 }, { 8, 0, 0 }, { 0, 8, 0 } };
+  for (const dvec3& p : { dvec3(0.5, 0.5, 1.0), dvec3(1.5, 0.5, 1.0), dvec3(1.5, 1.5, 1.0),
+         dvec3(0.5, 0.5, 1.0), dvec3(1.5, 1.5, 1.0), dvec3(0.5, 1.5, 1.0) })
+  {
+    corners.push_back(p);
+  }
+  ShadowCulling c;
+  c.Build(corners);
+  const dvec3 light(1.0, 1.0, 6.0);
+  const uint32_t mask = c.Classify(0, light, true, 0.0);
+  EXPECT_NE(mask, ShadowCulling::AllCells);
+  EXPECT_NE(mask, 0u);
+  EXPECT_TRUE(ShadowCulling::Covers(
+    mask, ShadowCulling::Cell(std::array<double, 3>{ 0.1, 0.45, 0.45 }.data())));
+  EXPECT_FALSE(ShadowCulling::Covers(
+    mask, ShadowCulling::Cell(std::array<double, 3>{ 0.85, 0.075, 0.075 }.data())));
+  EXPECT_FALSE(c.Unblocked(0, light, true, 0.0));
+  // The square itself sees the light unblocked.
+  EXPECT_EQ(c.Classify(1, light, true, 0.0), ShadowCulling::AllCells);
+}
