@@ -133,9 +133,8 @@ bool RayService::IsShadowFree(int32_t global, int cell) const
 const uint32_t* RayService::GetShadowFreeCells() const
 {
   const Internals& in = *this->Internal;
-  return in.ShadowFree.size() == in.TriMesh.size() && !in.ShadowFree.empty()
-    ? in.ShadowFree.data()
-    : nullptr;
+  return in.ShadowFree.size() == in.TriMesh.size() && !in.ShadowFree.empty() ? in.ShadowFree.data()
+                                                                             : nullptr;
 }
 
 int RayService::GetNumberOfShadowCullings() const
