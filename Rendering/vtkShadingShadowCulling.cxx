@@ -284,10 +284,9 @@ bool ShadowCulling::MakeVolume(
   return true;
 }
 
-int ShadowCulling::Blockers(int32_t t, const Volume& v, int32_t* found, int most) const
+bool ShadowCulling::MayBeBlocked(int32_t t, const Volume& v) const
 {
   // Depth-first over the nodes whose box no plane of the volume separates.
-  int count = 0;
   int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -321,23 +320,19 @@ int ShadowCulling::Blockers(int32_t t, const Volume& v, int32_t* found, int most
       {
         if (this->Blocks(this->Order[i], t, v))
         {
-          if (count == most)
-          {
-            return -1;
-          }
-          found[count++] = this->Order[i];
+          return true;
         }
       }
       continue;
     }
     if (top + 2 > 128)
     {
-      return -1; // deeper than the hierarchy can be: unsure
+      return true; // deeper than the hierarchy can be: unsure
     }
     stack[top++] = node.Start;
     stack[top++] = index + 1;
   }
-  return count;
+  return false;
 }
 
 bool ShadowCulling::Unblocked(
@@ -349,9 +344,8 @@ bool ShadowCulling::Unblocked(
   }
   const glm::dvec3* tri = &this->Corners[3 * size_t(t)];
   Volume v;
-  int32_t none;
   return Finite(tri[0]) && Finite(tri[1]) && Finite(tri[2]) &&
-    this->MakeVolume(tri, light, positional, reach, v) && this->Blockers(t, v, &none, 0) == 0;
+    this->MakeVolume(tri, light, positional, reach, v) && !this->MayBeBlocked(t, v);
 }
 
 uint32_t ShadowCulling::Classify(
@@ -368,8 +362,7 @@ uint32_t ShadowCulling::Classify(
   {
     return 0u;
   }
-  int32_t none;
-  if (this->Blockers(t, v, &none, 0) == 0)
+  if (!this->MayBeBlocked(t, v))
   {
     return AllCells;
   }
@@ -392,7 +385,7 @@ uint32_t ShadowCulling::Classify(
         const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
         Volume cv;
         const bool clear = this->MakeVolume(cell, light, positional, reach, cv) &&
-          this->Blockers(t, cv, &none, 0) == 0;
+          !this->MayBeBlocked(t, cv);
         mask |= clear ? 1u << (16 * upper + 4 * i + j) : 0u;
       }
     }

@@ -92,9 +92,8 @@ private:
   bool MakeVolume(const glm::dvec3 tri[3], const glm::dvec3& light, bool positional, double reach,
     Volume& v) const;
   bool Blocks(int32_t q, int32_t t, const Volume& v) const;
-  /// The triangles that may block v (at most `most` of them into `found`; -1 when there are
-  /// more, or when unsure): 0 means that nothing can.
-  int Blockers(int32_t t, const Volume& v, int32_t* found, int most) const;
+  /// Whether a triangle other than t may meet v (true also when unsure).
+  bool MayBeBlocked(int32_t t, const Volume& v) const;
 
   std::vector<glm::dvec3> Corners;
   std::vector<int32_t> Order; // triangles with finite corners, in leaf order
