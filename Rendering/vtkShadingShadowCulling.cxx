@@ -384,8 +384,8 @@ uint32_t ShadowCulling::Classify(
         const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
         const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
         Volume cv;
-        const bool clear = this->MakeVolume(cell, light, positional, reach, cv) &&
-          !this->MayBeBlocked(t, cv);
+        const bool clear =
+          this->MakeVolume(cell, light, positional, reach, cv) && !this->MayBeBlocked(t, cv);
         mask |= clear ? 1u << (16 * upper + 4 * i + j) : 0u;
       }
     }
