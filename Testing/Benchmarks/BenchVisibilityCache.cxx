@@ -11,7 +11,9 @@
  * one run: A (no shadows), S (shadows, the cache on) and A' (no shadows again: the A/A
  * control), in an order that rotates each round. Each frame = Render() + WaitForCompletion(). After
  * 3 warm-up rounds, N timed rounds; per run: the median frame of each window and the ratios S/A and
- * A'/A. Repeated for R runs; the summary gives the median ratio over the runs and its min..max
+ * A'/A, and the median of the same ratios taken round by round ("paired": each frame against
+ * the plain frame of its own round, less sensitive to drift). Repeated for R runs; the summary
+ * gives the median ratio over the runs and its min..max
  * spread, the rays per shadowed frame (median) and the cached points, and the load average (the
  * machine may be shared).
  *
@@ -217,7 +219,7 @@ int main(int argc, char** argv)
     {
       continue;
     }
-    std::vector<double> shadowRatio, controlRatio;
+    std::vector<double> shadowRatio, controlRatio, pairedShadow, pairedControl;
     std::vector<double> rays, cached, primary, rasterized, stage, culled;
     for (int run = 0; run < o.Runs; ++run)
     {
@@ -255,6 +257,16 @@ int main(int argc, char** argv)
       }
       shadowRatio.push_back(Median(s) / Median(a));
       controlRatio.push_back(Median(c) / Median(a));
+      // The same ratios round by round (each frame against the plain frame of its own round),
+      // less sensitive to drift across the run.
+      std::vector<double> ps, pc;
+      for (size_t i = 0; i < a.size(); ++i)
+      {
+        ps.push_back(s[i] / a[i]);
+        pc.push_back(c[i] / a[i]);
+      }
+      pairedShadow.push_back(Median(ps));
+      pairedControl.push_back(Median(pc));
       std::printf("  %-8s run %d: no shadows %.1f ms, shadows %.1f ms, A/A control %.1f ms "
                   "(median frames); cache %lld bytes; shader rewrites %lld / %lld / %lld\n",
         vtkBlinnPhongPass::GetFrequencyAsString(f), run + 1, Median(a), Median(s), Median(c),
@@ -283,6 +295,10 @@ int main(int argc, char** argv)
       vtkBlinnPhongPass::GetFrequencyAsString(f), Median(shadowRatio), range(shadowRatio).c_str(),
       Median(controlRatio), range(controlRatio).c_str(), Median(rays), Median(primary),
       Median(cached), Median(rasterized), Median(culled), Median(stage));
+    std::printf("%-8s paired per round: shadows / no shadows %.3f (runs %s); A/A control %.3f "
+                "(runs %s)\n",
+      vtkBlinnPhongPass::GetFrequencyAsString(f), Median(pairedShadow),
+      range(pairedShadow).c_str(), Median(pairedControl), range(pairedControl).c_str());
   }
   std::printf("load average at the end: %s\n", LoadAverage().c_str());
   vtkshade::CloseDisplay(display);
