@@ -71,6 +71,7 @@ vtkBlinnPhongVisibilityStage::Counters vtkBlinnPhongVisibilityStage::Trace(vtkRe
   vtkObject* owner)
 {
   Counters counters;
+  ++this->Frames;
   this->ByProp.clear();
   this->Composite.BeginFrame();
   if (!plan.Rays() && ren->VisibleActorCount() == 0)
@@ -236,6 +237,7 @@ bool vtkBlinnPhongVisibilityStage::UpdateScene(vtkRenderer* ren, const vtkBlinnP
   counters.BVHBuilds = 1;
   counters.BVHBuildTime = Seconds(t0);
   ++this->SceneStamp;
+  this->VertexState.clear(); // other meshes
   return true;
 }
 
@@ -385,25 +387,20 @@ void vtkBlinnPhongVisibilityStage::TraceTriangles(
 }
 
 //------------------------------------------------------------------------------
-// Vertex: only the sides the triangles facing the eye (or away from it) need; a vertex shared by
-// front- and back-facing triangles gets both, most get one. Only the (vertex, side) points the
-// table does not know are traced; the sides not needed read 1.
-void vtkBlinnPhongVisibilityStage::TraceVertices(
-  size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters)
+// Which sides of mesh `mesh`'s vertices its triangles use this frame (st.Sides; the vertices
+// whose sides changed go to `changed`). Each triangle's side facing the eye is computed in
+// parallel; with `incremental` (st holds the last frame's) only the triangles that turned
+// update their vertices' counts of front- and back-facing triangles, else all are counted.
+void vtkBlinnPhongVisibilityStage::UpdateVertexSides(size_t mesh, const glm::dvec3& eye,
+  bool incremental, VertexSides& st, std::vector<uint32_t>& changed)
 {
   const vtkShadingCore::RayService& rays = *this->Rays;
   const int32_t first = rays.GetFirstTriangle(static_cast<int32_t>(mesh));
   const int32_t last = rays.GetEndTriangle(static_cast<int32_t>(mesh));
-  const vtkIdType npts = this->Traced[mesh].Data->GetNumberOfPoints();
-  // Which side of each triangle faces the eye (in parallel), then the sides of its vertices and
-  // one triangle of each (its face normal is the fallback of a zero vertex normal, needed only
-  // for the points traced). The scratch vectors are kept between frames.
-  std::vector<unsigned char>& away = this->Scratch.Away;
-  std::vector<unsigned char>& sides = this->Scratch.Sides;
-  std::vector<int32_t>& some = this->Scratch.SomeTriangle;
+  const size_t npts = static_cast<size_t>(this->Traced[mesh].Data->GetNumberOfPoints());
+  const vtkShadingCore::ReferenceMesh& m = rays.GetScene().Meshes[mesh];
+  std::vector<unsigned char>& away = this->ScratchAway;
   away.resize(static_cast<size_t>(last - first));
-  sides.assign(static_cast<size_t>(npts), 0);
-  some.resize(static_cast<size_t>(npts));
   vtkSMPTools::For(first, last,
     [&](vtkIdType t0, vtkIdType t1)
     {
@@ -412,25 +409,98 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
         away[t - first] = rays.FacesAway(static_cast<int32_t>(t), eye) ? 2 : 1;
       }
     });
-  const vtkShadingCore::ReferenceMesh& m = rays.GetScene().Meshes[mesh];
+  changed.clear();
+  if (!incremental)
+  {
+    st.Front.assign(npts, 0);
+    st.Back.assign(npts, 0);
+    st.Sides.assign(npts, 0);
+    st.Some.assign(npts, -1);
+    for (int32_t t = 0; t < last - first; ++t)
+    {
+      const glm::u32vec3& c = m.Triangles[t];
+      for (const uint32_t v : { c.x, c.y, c.z })
+      {
+        st.Some[v] = st.Some[v] < 0 ? t : st.Some[v]; // its first triangle (deterministic)
+        ++(away[t] == 2 ? st.Back : st.Front)[v];
+      }
+    }
+    st.Used = 0;
+    for (uint32_t v = 0; v < npts; ++v)
+    {
+      st.Sides[v] = (st.Front[v] ? 1 : 0) | (st.Back[v] ? 2 : 0);
+      st.Used += (st.Front[v] ? 1 : 0) + (st.Back[v] ? 1 : 0);
+      changed.push_back(v);
+    }
+    st.Away.swap(away);
+    return;
+  }
   for (int32_t t = 0; t < last - first; ++t)
   {
+    if (away[t] == st.Away[t])
+    {
+      continue;
+    }
     const glm::u32vec3& c = m.Triangles[t];
     for (const uint32_t v : { c.x, c.y, c.z })
     {
-      some[v] = sides[v] == 0 ? t : some[v];
-      sides[v] |= away[t];
+      --(away[t] == 2 ? st.Front : st.Back)[v];
+      ++(away[t] == 2 ? st.Back : st.Front)[v];
+      const unsigned char sides = (st.Front[v] ? 1 : 0) | (st.Back[v] ? 2 : 0);
+      if (sides != st.Sides[v])
+      {
+        st.Used += ((sides & 1) - (st.Sides[v] & 1)) + ((sides >> 1) - (st.Sides[v] >> 1));
+        st.Sides[v] = sides;
+        changed.push_back(v); // (a vertex may come twice; its values are put twice, the same)
+      }
     }
   }
-  float* base = this->Values.data() + this->Layouts[mesh].Offset;
+  st.Away.swap(away);
+}
+
+//------------------------------------------------------------------------------
+// Vertex: only the sides the triangles facing the eye (or away from it) need; a vertex shared by
+// front- and back-facing triangles gets both, most get one. Only the (vertex, side) points the
+// table does not know are traced; the sides not needed read 1. With the cache, a frame that
+// follows one of the same layout touches only the vertices whose sides changed.
+void vtkBlinnPhongVisibilityStage::TraceVertices(
+  size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters)
+{
+  const vtkShadingCore::RayService& rays = *this->Rays;
+  if (this->VertexState.size() != this->Traced.size())
+  {
+    this->VertexState.assign(this->Traced.size(), VertexSides());
+  }
+  VertexSides& st = this->VertexState[mesh];
+  const PropLayout& layout = this->Layouts[mesh];
+  // The buffer and the table hold what this state put there last frame.
+  const bool incremental = table && st.Frame + 1 == this->Frames && st.Table == table &&
+    st.TableStamp == table->Stamp && st.Offset == layout.Offset &&
+    st.ValuesSize == this->Values.size();
+  std::vector<uint32_t>& changed = this->ScratchChanged;
+  this->UpdateVertexSides(mesh, eye, incremental, st, changed);
+  st.Frame = this->Frames;
+  st.Table = table;
+  st.TableStamp = table ? table->Stamp : 0;
+  st.Offset = layout.Offset;
+  st.ValuesSize = this->Values.size();
+  const vtkShadingCore::ReferenceMesh& m = rays.GetScene().Meshes[mesh];
+  float* base = this->Values.data() + layout.Offset;
   const size_t stride = static_cast<size_t>(this->Stride);
   const size_t tableBase = 2 * this->VertexBase[mesh];
   std::vector<size_t> missing; // 2 v + side
-  for (size_t p = 0; p < 2 * size_t(npts); ++p)
+  for (const uint32_t v : changed)
   {
-    if ((sides[p / 2] & (1 << (p % 2))) && (!table || !table->Known[tableBase + p]))
+    for (size_t p = 2 * size_t(v); p < 2 * size_t(v) + 2; ++p)
     {
-      missing.push_back(p);
+      if ((st.Sides[v] & (1 << (p % 2))) && (!table || !table->Known[tableBase + p]))
+      {
+        missing.push_back(p);
+        if (table)
+        {
+          table->Known[tableBase + p] = 1; // (a vertex listed twice is traced once)
+        }
+      }
     }
   }
   auto slot = [&](size_t p) -> float*
@@ -441,28 +511,25 @@ void vtkBlinnPhongVisibilityStage::TraceVertices(
       for (vtkIdType i = i0; i < i1; ++i)
       {
         const size_t p = missing[i], v = p / 2;
-        const glm::dvec3 fallback = vtkShadingCore::FaceNormal(m, m.Triangles[some[v]]);
+        const glm::dvec3 fallback = vtkShadingCore::FaceNormal(m, m.Triangles[st.Some[v]]);
         batch.Add(rays.VertexShadePoint(
                     static_cast<int32_t>(mesh), static_cast<uint32_t>(v), p % 2 == 1, fallback),
           slot(p));
       }
     });
-  long long needed = 0;
   const std::vector<float> ones(stride, 1.0f);
-  for (size_t p = 0; p < 2 * size_t(npts); ++p)
+  for (const uint32_t v : changed)
   {
-    const bool used = (sides[p / 2] & (1 << (p % 2))) != 0;
-    needed += used ? 1 : 0;
-    if (table)
+    for (size_t p = 2 * size_t(v); p < 2 * size_t(v) + 2; ++p)
     {
-      table->Known[tableBase + p] = table->Known[tableBase + p] || used;
-    }
-    if (table || !used)
-    {
-      this->Put(used ? slot(p) : ones.data(), base + p * stride);
+      const bool used = (st.Sides[v] & (1 << (p % 2))) != 0;
+      if (table || !used)
+      {
+        this->Put(used ? slot(p) : ones.data(), base + p * stride);
+      }
     }
   }
-  counters.CachedPoints += needed - static_cast<long long>(missing.size());
+  counters.CachedPoints += st.Used - static_cast<long long>(missing.size());
   this->ValuesChanged = this->ValuesChanged || (!table && !missing.empty());
 }
 
@@ -547,6 +614,7 @@ void vtkBlinnPhongVisibilityStage::EndFrame()
 void vtkBlinnPhongVisibilityStage::ReleaseCache()
 {
   this->Cache.Clear();
+  this->VertexState.clear();
   this->Texture.Forget();
   if (this->Rays)
   {

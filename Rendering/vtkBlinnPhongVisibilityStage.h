@@ -169,12 +169,27 @@ private:
   unsigned long long UploadStamp = 0;
   unsigned long long ValuesStamp = 0;
   bool ValuesChanged = false;
-  struct
+  // Per traced mesh, the sides its vertices used at the last Vertex frame (TraceVertices), so
+  // that a camera move updates only the vertices whose triangles turned.
+  struct VertexSides
   {
     std::vector<unsigned char> Away;   // per triangle: 1 faces the eye, 2 faces away
-    std::vector<unsigned char> Sides;  // per vertex: the sides (1, 2) its triangles use
-    std::vector<int32_t> SomeTriangle; // per vertex: one of its triangles (in its mesh)
-  } Scratch;                           // TraceVertices', kept between frames
+    std::vector<uint32_t> Front, Back; // per vertex: its triangles facing the eye, and away
+    std::vector<unsigned char> Sides;  // per vertex: 1 front used, 2 back used, 3 both
+    std::vector<int32_t> Some;         // per vertex: its first triangle (in its mesh)
+    long long Used = 0;                // (vertex, side) points used
+    unsigned long long Frame = 0;      // Frames when it was last updated
+    const void* Table = nullptr;       // the table and buffer layout it was put into
+    unsigned long long TableStamp = 0;
+    int Offset = -1;
+    size_t ValuesSize = 0;
+  };
+  void UpdateVertexSides(size_t mesh, const glm::dvec3& eye, bool incremental, VertexSides& st,
+    std::vector<uint32_t>& changed);
+  std::vector<VertexSides> VertexState; // of Traced
+  unsigned long long Frames = 0;        // Trace calls
+  std::vector<unsigned char> ScratchAway;
+  std::vector<uint32_t> ScratchChanged;
   int Stride = 0;
   int Viewport[4] = { 0, 0, 0, 0 };       // x, y, width, height of the traced pixels
   vtkBlinnPhongVisibilityTexture Texture; // the frame's buffer on the GPU

@@ -386,3 +386,28 @@ TEST(VisibilityCache, RasterPointsWithATranslucentMesh)
   const int most = MaxDiff(a, b, &differing);
   EXPECT_LE(differing, size * size / 200) << "most " << most;
 }
+
+// A long Vertex orbit with the cache: each frame updates only the vertices whose triangles
+// turned (the frame before had the same layout), and every frame equals a fresh render.
+TEST(VisibilityCache, VertexOrbitEqualsFreshRenders)
+{
+  Params p;
+  CacheScene cached(p);
+  cached.S.Pass->SetFrequency(vtkBlinnPhongPass::VERTEX);
+  cached.S.Render();
+  long long rays = 0;
+  for (int step = 1; step <= 12; ++step)
+  {
+    p.Azimuth += 30.0;
+    cached.Apply(p);
+    const Image img = cached.S.Render();
+    rays += Rays(cached.S.Pass);
+    CacheScene fresh(p);
+    fresh.S.Pass->SetFrequency(vtkBlinnPhongPass::VERTEX);
+    const Image ref = fresh.S.Render();
+    EXPECT_EQ(MaxDiff(img, ref), 0) << "after " << 30 * step << " degrees";
+  }
+  // A full turn used both sides of the vertices that turn: some rays, and fewer than a fresh
+  // frame's each time.
+  EXPECT_GT(rays, 0);
+}
