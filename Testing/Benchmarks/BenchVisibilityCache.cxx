@@ -297,8 +297,8 @@ int main(int argc, char** argv)
       Median(cached), Median(rasterized), Median(culled), Median(stage));
     std::printf("%-8s paired per round: shadows / no shadows %.3f (runs %s); A/A control %.3f "
                 "(runs %s)\n",
-      vtkBlinnPhongPass::GetFrequencyAsString(f), Median(pairedShadow),
-      range(pairedShadow).c_str(), Median(pairedControl), range(pairedControl).c_str());
+      vtkBlinnPhongPass::GetFrequencyAsString(f), Median(pairedShadow), range(pairedShadow).c_str(),
+      Median(pairedControl), range(pairedControl).c_str());
   }
   std::printf("load average at the end: %s\n", LoadAverage().c_str());
   vtkshade::CloseDisplay(display);
