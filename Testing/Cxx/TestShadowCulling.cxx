@@ -6,6 +6,7 @@
 // huge coordinates, a light on a surface and a directional light. It must also cull (the
 // check can fail both ways), keep its work across lighting changes that cannot matter, and
 // refuse what it cannot decide.
+#include "vtkShadingCoreTestMeshes.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingShadowCulling.h"
 
@@ -19,10 +20,10 @@
 
 using namespace vtkShadingCore;
 using glm::dvec3;
+using vtkShadingCoreTest::Sphere;
 
 namespace
 {
-const double kPi = 3.14159265358979323846;
 
 // An n x n grid of 2 n^2 triangles: corner o, edge vectors u and v.
 ReferenceMesh Grid(const dvec3& o, const dvec3& u, const dvec3& v, int n)
@@ -44,39 +45,6 @@ ReferenceMesh Grid(const dvec3& o, const dvec3& u, const dvec3& v, int n)
       const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
       m.Triangles.push_back({ a, b, d });
       m.Triangles.push_back({ a, d, c });
-    }
-  }
-  return m;
-}
-
-ReferenceMesh Sphere(const dvec3& c, double r, int slices, int stacks)
-{
-  ReferenceMesh m;
-  for (int j = 0; j <= stacks; ++j)
-  {
-    const double t = kPi * j / stacks;
-    for (int i = 0; i < slices; ++i)
-    {
-      const double p = 2.0 * kPi * i / slices;
-      const dvec3 n(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
-      m.Points.push_back(c + r * n);
-      m.Normals.push_back(n);
-    }
-  }
-  for (int j = 0; j < stacks; ++j)
-  {
-    for (int i = 0; i < slices; ++i)
-    {
-      const unsigned a = j * slices + i, b = j * slices + (i + 1) % slices, c2 = a + slices,
-                     d = b + slices;
-      if (j > 0)
-      {
-        m.Triangles.push_back({ a, c2, b });
-      }
-      if (j + 1 < stacks)
-      {
-        m.Triangles.push_back({ b, c2, d });
-      }
     }
   }
   return m;

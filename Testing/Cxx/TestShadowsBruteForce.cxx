@@ -4,6 +4,7 @@
 // sampling helpers): shadows from a brute-force segment test against every triangle in double
 // precision (Moller-Trumbore), ambient occlusion from the analytic unoccluded fraction under a
 // sphere.
+#include "vtkShadingCoreTestMeshes.h"
 #include "vtkShadingRayService.h"
 
 #include <gtest/gtest.h>
@@ -14,10 +15,10 @@
 
 using namespace vtkShadingCore;
 using glm::dvec3;
+using vtkShadingCoreTest::Sphere;
 
 namespace
 {
-const double kPi = 3.14159265358979323846; // on purpose not vtkShadingCore::Pi
 
 // A square grid of 2 n^2 triangles in the plane z = 0, side `size`, centred on the origin.
 ReferenceMesh Ground(int n, double size)
@@ -38,40 +39,6 @@ ReferenceMesh Ground(int n, double size)
       const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
       m.Triangles.push_back({ a, b, d });
       m.Triangles.push_back({ a, d, c });
-    }
-  }
-  return m;
-}
-
-// A UV sphere (outward triangles), radius r, centre c.
-ReferenceMesh Sphere(const dvec3& c, double r, int slices, int stacks)
-{
-  ReferenceMesh m;
-  for (int j = 0; j <= stacks; ++j)
-  {
-    const double t = kPi * j / stacks;
-    for (int i = 0; i < slices; ++i)
-    {
-      const double p = 2.0 * kPi * i / slices;
-      const dvec3 n(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
-      m.Points.push_back(c + r * n);
-      m.Normals.push_back(n);
-    }
-  }
-  for (int j = 0; j < stacks; ++j)
-  {
-    for (int i = 0; i < slices; ++i)
-    {
-      const unsigned a = j * slices + i, b = j * slices + (i + 1) % slices, c2 = a + slices,
-                     d = b + slices;
-      if (j > 0)
-      {
-        m.Triangles.push_back({ a, c2, b });
-      }
-      if (j + 1 < stacks)
-      {
-        m.Triangles.push_back({ b, c2, d });
-      }
     }
   }
   return m;
