@@ -241,9 +241,7 @@ void RayService::SetLighting(const ReferenceScene& lighting)
   d.AODistance = lighting.AODistance;
   if (!in.CullingKey.empty() && in.ShadowCullingKey() != in.CullingKey)
   {
-    in.CullingKey.clear(); // other lights: their pairs are classified again
-    in.Unblocked.clear();
-    in.ShadowFree.clear();
+    in.ForgetClassification(); // other lights: their pairs are classified again
   }
 }
 

@@ -70,7 +70,7 @@ bool RayService::PrepareShadowCulling()
 
 void RayService::CullShadows(int32_t begin, int32_t end) const
 {
-  const Internals& in = *this->Internal;
+  Internals& in = *this->Internal; // (its tables: each call writes its own range)
   const std::vector<BlinnPhongLight>& lights = in.Data.Lights;
   const size_t nl = lights.size();
   if (nl == 0 || in.ShadowFree.empty() || begin < 0 ||

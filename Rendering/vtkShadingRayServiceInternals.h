@@ -41,15 +41,17 @@ struct RayService::Internals
   ShadowCulling Culler;
   bool CullerBuilt = false;
   std::vector<double> CullingKey;
-  mutable std::vector<uint32_t> Unblocked;
-  mutable std::vector<uint32_t> ShadowFree;
+  std::vector<uint32_t> Unblocked;
+  std::vector<uint32_t> ShadowFree;
   int Cullings = 0;
-  // PrepareFacing's table: each triangle's face normal and centroid (FacesAway's arithmetic).
+  // PrepareFacing's table: each triangle's face normal and centroid (FacesAway's arithmetic,
+  // FacingOf).
   struct Facing
   {
     glm::dvec3 N, P;
   };
   std::vector<Facing> Facings;
+  Facing FacingOf(int32_t global) const;
 
   void Report(const std::string& message) const
   {
@@ -80,12 +82,17 @@ struct RayService::Internals
   void Recentre(const ReferenceScene& scene);
   void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
   std::vector<double> ShadowCullingKey() const;
-  void ForgetShadowCulling()
+  // The classification (other lights: classified again), and with the hierarchy (a new scene).
+  void ForgetClassification()
   {
-    this->CullerBuilt = false;
     std::vector<double>().swap(this->CullingKey);
     std::vector<uint32_t>().swap(this->Unblocked);
     std::vector<uint32_t>().swap(this->ShadowFree);
+  }
+  void ForgetShadowCulling()
+  {
+    this->CullerBuilt = false;
+    this->ForgetClassification();
   }
   double AODistance() const
   {

@@ -57,19 +57,18 @@ ShadePoint RayService::FaceShadePoint(int32_t global, const glm::dvec3& eye) con
   return sp;
 }
 
+RayService::Internals::Facing RayService::Internals::FacingOf(int32_t global) const
+{
+  const ReferenceMesh& m = this->Data.Meshes[this->TriMesh[global]];
+  const glm::u32vec3 tri = m.Triangles[this->TriLocal[global]];
+  return { FaceNormal(m, tri), (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0 };
+}
+
 bool RayService::FacesAway(int32_t global, const glm::dvec3& eye) const
 {
   const Internals& in = *this->Internal;
-  if (!in.Facings.empty())
-  {
-    const Internals::Facing& f = in.Facings[global];
-    return glm::dot(f.N, eye - f.P) < 0.0;
-  }
-  const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[global]];
-  const glm::u32vec3 tri = m.Triangles[in.TriLocal[global]];
-  const glm::dvec3 p = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
-  const glm::dvec3 fn = FaceNormal(m, tri);
-  return glm::dot(fn, eye - p) < 0.0; // TowardEye's test
+  const Internals::Facing f = in.Facings.empty() ? in.FacingOf(global) : in.Facings[global];
+  return glm::dot(f.N, eye - f.P) < 0.0; // TowardEye's test
 }
 
 void RayService::PrepareFacing()
@@ -82,10 +81,7 @@ void RayService::PrepareFacing()
   in.Facings.resize(in.TriMesh.size());
   for (size_t g = 0; g < in.TriMesh.size(); ++g)
   {
-    const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[g]];
-    const glm::u32vec3 tri = m.Triangles[in.TriLocal[g]];
-    in.Facings[g].P = (m.Points[tri.x] + m.Points[tri.y] + m.Points[tri.z]) / 3.0;
-    in.Facings[g].N = FaceNormal(m, tri);
+    in.Facings[g] = in.FacingOf(static_cast<int32_t>(g));
   }
 }
 
