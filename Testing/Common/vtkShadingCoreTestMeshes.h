@@ -14,6 +14,32 @@
 namespace vtkShadingCoreTest
 {
 
+/// An n x n grid of 2 n^2 triangles: corner o, edge vectors u and v, unit normal u x v.
+inline vtkShadingCore::ReferenceMesh Grid(
+  const glm::dvec3& o, const glm::dvec3& u, const glm::dvec3& v, int n)
+{
+  vtkShadingCore::ReferenceMesh m;
+  const glm::dvec3 nrm = glm::normalize(glm::cross(u, v));
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.Points.push_back(o + (double(i) / n) * u + (double(j) / n) * v);
+      m.Normals.push_back(nrm);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.Triangles.push_back({ a, b, d });
+      m.Triangles.push_back({ a, d, c });
+    }
+  }
+  return m;
+}
+
 /// A UV sphere (outward triangles), radius r, centre c, with its exact unit normals; `stacks`
 /// rings of `slices` points from pole to pole (the poles' rings are degenerate, their triangles
 /// left out).

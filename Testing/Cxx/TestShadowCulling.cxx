@@ -20,35 +20,11 @@
 
 using namespace vtkShadingCore;
 using glm::dvec3;
+using vtkShadingCoreTest::Grid;
 using vtkShadingCoreTest::Sphere;
 
 namespace
 {
-
-// An n x n grid of 2 n^2 triangles: corner o, edge vectors u and v.
-ReferenceMesh Grid(const dvec3& o, const dvec3& u, const dvec3& v, int n)
-{
-  ReferenceMesh m;
-  const dvec3 nrm = glm::normalize(glm::cross(u, v));
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      m.Points.push_back(o + (double(i) / n) * u + (double(j) / n) * v);
-      m.Normals.push_back(nrm);
-    }
-  }
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.Triangles.push_back({ a, b, d });
-      m.Triangles.push_back({ a, d, c });
-    }
-  }
-  return m;
-}
 
 BlinnPhongLight Point(const dvec3& p)
 {

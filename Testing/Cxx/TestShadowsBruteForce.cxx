@@ -23,25 +23,8 @@ namespace
 // A square grid of 2 n^2 triangles in the plane z = 0, side `size`, centred on the origin.
 ReferenceMesh Ground(int n, double size)
 {
-  ReferenceMesh m;
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      m.Points.push_back(dvec3(size * (double(i) / n - 0.5), size * (double(j) / n - 0.5), 0.0));
-      m.Normals.push_back(dvec3(0, 0, 1));
-    }
-  }
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const unsigned a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.Triangles.push_back({ a, b, d });
-      m.Triangles.push_back({ a, d, c });
-    }
-  }
-  return m;
+  return vtkShadingCoreTest::Grid(
+    dvec3(-0.5 * size, -0.5 * size, 0.0), dvec3(size, 0.0, 0.0), dvec3(0.0, size, 0.0), n);
 }
 
 // The segment o + t d, t in (tmin, tmax), against triangle (a, b, c): 1 hit, 0 miss, -1 too close
