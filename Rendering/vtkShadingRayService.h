@@ -237,8 +237,8 @@ public:
    * - CullAllShadows(): both, serially (the CPU reference and tests).
    * - ReleaseShadowCulling(): forgets it all (every shadow ray is cast again).
    * - IsShadowFree(t): every light that casts shadows reaches every point of t unblocked (its
-   *   points need no shadow ray at all); IsShadowFree(t, cell): every point of that cell of t
-   *   (ShadowCulling::Cell of its barycentrics).
+   *   points need no shadow ray at all); GetShadowFreeCells()[t] says so per cell of t
+   *   (ShadowCulling::Cell of a point's barycentrics).
    */
   bool IsShadowCullingStale() const;
   bool PrepareShadowCulling();
@@ -246,7 +246,6 @@ public:
   void CullAllShadows();
   void ReleaseShadowCulling();
   bool IsShadowFree(int32_t global) const;
-  bool IsShadowFree(int32_t global, int cell) const;
   /// IsShadowFree's table: per triangle, the mask of its shadow-free cells (null: none yet).
   const uint32_t* GetShadowFreeCells() const;
   int GetNumberOfShadowCullings() const; ///< PrepareShadowCulling calls that classified anew

@@ -123,13 +123,6 @@ bool RayService::IsShadowFree(int32_t global) const
     in.ShadowFree[global] == ShadowCulling::AllCells;
 }
 
-bool RayService::IsShadowFree(int32_t global, int cell) const
-{
-  const Internals& in = *this->Internal;
-  return global >= 0 && static_cast<size_t>(global) < in.ShadowFree.size() && cell >= 0 &&
-    cell < 32 && ShadowCulling::Covers(in.ShadowFree[global], cell);
-}
-
 const uint32_t* RayService::GetShadowFreeCells() const
 {
   const Internals& in = *this->Internal;

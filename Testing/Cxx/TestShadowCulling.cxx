@@ -238,9 +238,22 @@ TEST(ShadowCulling, KeptUntilTheGeometryOrTheLightsMove)
   RayService rays;
   ASSERT_TRUE(rays.SetScene(scene));
   EXPECT_TRUE(rays.IsShadowCullingStale());
+  EXPECT_EQ(rays.GetShadowFreeCells(), nullptr);
   rays.CullAllShadows();
   EXPECT_EQ(rays.GetNumberOfShadowCullings(), 1);
   EXPECT_FALSE(rays.IsShadowCullingStale());
+  // The sphere's top faces both lights with nothing above it: some triangles are shadow-free,
+  // and the ground under the sphere is not.
+  const uint32_t* cells = rays.GetShadowFreeCells();
+  ASSERT_NE(cells, nullptr);
+  int32_t shadowFree = 0;
+  for (int32_t t = 0; t < rays.GetNumberOfTriangles(); ++t)
+  {
+    EXPECT_EQ(rays.IsShadowFree(t), cells[t] == ShadowCulling::AllCells);
+    shadowFree += rays.IsShadowFree(t) ? 1 : 0;
+  }
+  EXPECT_GT(shadowFree, rays.GetNumberOfTriangles() / 4);
+  EXPECT_LT(shadowFree, rays.GetNumberOfTriangles());
   EXPECT_GT(rays.GetShadowCullingMemory(), 0u);
   // Intensities, colours, ambient and AO cannot change what blocks a shadow ray.
   scene.Lights[0].DiffuseI = dvec3(3.0);
