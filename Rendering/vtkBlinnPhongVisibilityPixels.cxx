@@ -17,6 +17,19 @@
 using vtkBlinnPhongVisibility::TraceInBlocks;
 using vtkBlinnPhongVisibility::VisibilityBatch;
 
+namespace
+{
+// The columns of m (VTK's matrices are row-major).
+void Columns(vtkMatrix4x4* m, glm::dvec4 col[4])
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    col[c] = glm::dvec4(
+      m->GetElement(0, c), m->GetElement(1, c), m->GetElement(2, c), m->GetElement(3, c));
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 // Fragment: each pixel centre's ray (the inverse of the camera's composite projection, so
 // perspective, parallel and off-axis cameras all work), a row at a time; its surface point on the
@@ -48,12 +61,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   std::fill(target.begin(), target.end(), 1.0f);
   const bool rasterized = raster && this->RasterLayer(ren, inv->GetData());
   inv->Invert();
-  glm::dvec4 col[4]; // the columns of inv (VTK's matrices are row-major)
-  for (int c = 0; c < 4; ++c)
-  {
-    col[c] = glm::dvec4(
-      inv->GetElement(0, c), inv->GetElement(1, c), inv->GetElement(2, c), inv->GetElement(3, c));
-  }
+  glm::dvec4 col[4];
+  Columns(inv, col);
   const size_t stride = static_cast<size_t>(this->Stride);
   float* out = target.data();
   std::atomic<long long> points(0), rasterPoints(0);
@@ -144,6 +153,15 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       rasterPoints += drawn;
     });
   counters.RasterPoints += rasterPoints;
+  this->KeepPixels(table, std::move(view), points);
+}
+
+//------------------------------------------------------------------------------
+// After TracePixels traced `points` points for camera and viewport `view`: the table (or,
+// without the cache, the stage's own buffer) holds them, under a new stamp.
+void vtkBlinnPhongVisibilityStage::KeepPixels(
+  Table* table, std::vector<double>&& view, long long points)
+{
   if (table)
   {
     table->Valid = true;

@@ -144,6 +144,7 @@ private:
   void CullShadows(bool enabled, bool needed, Counters& counters);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
   void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
+  void KeepPixels(Table* table, std::vector<double>&& view, long long points);
   bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16]);
   void TraceTriangles(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void TraceVertices(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
