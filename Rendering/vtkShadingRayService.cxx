@@ -100,16 +100,12 @@ void RayService::Internals::AddMesh(const ReferenceMesh& m, int32_t meshIndex)
     geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.Triangles.size()));
   if (v && idx)
   {
-    // A vertex outside Embree's range (kEmbreeLargest) is stored as NaN: Embree skips the
-    // triangles that use it, as it skips the non-finite ones.
-    const float nan = std::numeric_limits<float>::quiet_NaN();
     for (size_t i = 0; i < m.Points.size(); ++i)
     {
-      const glm::dvec3 q = m.Points[i] - this->Center;
-      const bool ok = IsInEmbreeRange(q);
-      v[3 * i] = ok ? static_cast<float>(q.x) : nan;
-      v[3 * i + 1] = ok ? static_cast<float>(q.y) : nan;
-      v[3 * i + 2] = ok ? static_cast<float>(q.z) : nan;
+      const glm::vec3 q = this->EmbreeVertex(m.Points[i]);
+      v[3 * i] = q.x;
+      v[3 * i + 1] = q.y;
+      v[3 * i + 2] = q.z;
     }
     std::fill(v + 3 * m.Points.size(), v + 3 * (m.Points.size() + 2), 0.0f);
     for (size_t t = 0; t < m.Triangles.size(); ++t)

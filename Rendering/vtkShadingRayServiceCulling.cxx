@@ -3,10 +3,6 @@
 #include "vtkShadingRayService.h"
 #include "vtkShadingRayServiceInternals.h"
 
-#include "vtkShadingFloat.h"
-
-#include <limits>
-
 namespace vtkShadingCore
 {
 
@@ -44,18 +40,16 @@ bool RayService::PrepareShadowCulling()
   }
   if (!in.CullerBuilt)
   {
-    // The corners as Embree holds them (AddMesh): re-centred, NaN out of Embree's range.
+    // The corners as Embree holds them (AddMesh).
     std::vector<glm::dvec3> corners;
     corners.reserve(3 * in.TriMesh.size());
-    const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN());
     for (size_t t = 0; t < in.TriMesh.size(); ++t)
     {
       const ReferenceMesh& m = in.Data.Meshes[in.TriMesh[t]];
       const glm::u32vec3 tri = m.Triangles[in.TriLocal[t]];
       for (uint32_t v : { tri.x, tri.y, tri.z })
       {
-        const glm::dvec3 q = m.Points[v] - in.Center;
-        corners.push_back(IsInEmbreeRange(q) ? q : nan);
+        corners.push_back(glm::dvec3(in.EmbreeVertex(m.Points[v])));
       }
     }
     in.Culler.Build(corners);

@@ -7,12 +7,14 @@
 #ifndef vtkShadingRayServiceInternals_h
 #define vtkShadingRayServiceInternals_h
 
+#include "vtkShadingFloat.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingShadowCulling.h"
 #include "vtkShadingTestHooks.h"
 
 #include <embree3/rtcore.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,13 @@ struct RayService::Internals
   void Recentre(const ReferenceScene& scene);
   void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
   std::vector<double> ShadowCullingKey() const;
+  // A point as Embree holds it: re-centred, in float; NaN out of Embree's range (kEmbreeLargest:
+  // Embree skips the triangles that use it, as it skips the non-finite ones).
+  glm::vec3 EmbreeVertex(const glm::dvec3& p) const
+  {
+    const glm::dvec3 q = p - this->Center;
+    return IsInEmbreeRange(q) ? glm::vec3(q) : glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  }
   // The classification (other lights: classified again), and with the hierarchy (a new scene).
   void ForgetClassification()
   {
