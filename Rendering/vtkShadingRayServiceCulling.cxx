@@ -26,9 +26,10 @@ std::vector<double> RayService::Internals::ShadowCullingKey() const
 
 bool RayService::IsShadowCullingStale() const
 {
+  // SetScene and a SetLighting that changes the key forget the classification: it is stale
+  // exactly when there is none (no key computed per frame).
   const Internals& in = *this->Internal;
-  return in.Scene && in.Data.Shadows && !in.Data.Lights.empty() &&
-    (in.CullingKey.empty() || in.ShadowCullingKey() != in.CullingKey);
+  return in.Scene && in.Data.Shadows && !in.Data.Lights.empty() && in.CullingKey.empty();
 }
 
 bool RayService::PrepareShadowCulling()

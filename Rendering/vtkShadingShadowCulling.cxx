@@ -338,14 +338,7 @@ bool ShadowCulling::MayBeBlocked(int32_t t, const Volume& v) const
 bool ShadowCulling::Unblocked(
   int32_t t, const glm::dvec3& light, bool positional, double reach) const
 {
-  if (t < 0 || t >= this->GetNumberOfTriangles() || this->Nodes.empty() || !Finite(light))
-  {
-    return false;
-  }
-  const glm::dvec3* tri = &this->Corners[3 * size_t(t)];
-  Volume v;
-  return Finite(tri[0]) && Finite(tri[1]) && Finite(tri[2]) &&
-    this->MakeVolume(tri, light, positional, reach, v) && !this->MayBeBlocked(t, v);
+  return this->Classify(t, light, positional, reach) == AllCells;
 }
 
 uint32_t ShadowCulling::Classify(
