@@ -17,6 +17,7 @@ add_library(vtkShadingRenderingCore STATIC
   vtkShadingRayServiceCulling.cxx
   vtkShadingShadowCulling.h
   vtkShadingShadowCulling.cxx
+  vtkShadingShadowUmbra.cxx
   vtkShadingPrimaryLayer.h
   vtkShadingPrimaryLayer.cxx
   vtkShadingTransmission.h

@@ -94,7 +94,8 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->NumberOfRasterizedShadingPointsLastFrame << " last frame)\n";
   os << indent << "ShadowCulling: " << this->ShadowCulling << " (" << this->NumberOfShadowCullings
      << " classifications, " << this->NumberOfCulledShadowRaysLastFrame
-     << " rays culled last frame, " << this->Internal->Visibility.GetShadowCullingMemory()
+     << " rays culled last frame, " << this->NumberOfUmbraShadowRaysLastFrame
+     << " of them in umbrae, " << this->Internal->Visibility.GetShadowCullingMemory()
      << " bytes)\n";
   os << indent << "MaximumShaderPrograms: " << this->MaximumShaderPrograms << " ("
      << this->GetNumberOfShaderProgramsReleased() << " released)\n";
@@ -419,6 +420,7 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
   this->NumberOfShadowCullings += c.ShadowCullings;
   this->LastShadowCullingTime = c.ShadowCullingTime;
   this->NumberOfCulledShadowRaysLastFrame = c.Rays.Culled;
+  this->NumberOfUmbraShadowRaysLastFrame = c.Rays.Umbra;
 }
 
 //------------------------------------------------------------------------------

@@ -268,7 +268,11 @@ public:
    * point at all. The classification depends only on the geometry and the lights' positions,
    * directions and shadow casting: a camera orbit keeps it (NumberOfShadowCullings counts the
    * classifications, LastShadowCullingTime is the last one's seconds, 0 when kept).
-   * NumberOfCulledShadowRaysLastFrame counts the rays not cast; NumberOfShadowRaysLastFrame still
+   * Conversely, where every ray from a cell of a triangle towards a light must cross an opaque
+   * closed mesh (it meets a ball proved inside that mesh), the rays are not cast either: their
+   * value is the blocked one they would have found (an umbra).
+   * NumberOfCulledShadowRaysLastFrame counts all the rays not cast, of which
+   * NumberOfUmbraShadowRaysLastFrame those proved blocked; NumberOfShadowRaysLastFrame still
    * counts only rays actually cast. Images are identical with it on or off (tested).
    */
   vtkSetMacro(ShadowCulling, vtkTypeBool);
@@ -277,6 +281,7 @@ public:
   vtkGetMacro(NumberOfShadowCullings, vtkIdType);
   vtkGetMacro(LastShadowCullingTime, double);
   vtkGetMacro(NumberOfCulledShadowRaysLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfUmbraShadowRaysLastFrame, vtkIdType);
   ///@}
 
   ///@{
@@ -392,6 +397,7 @@ protected:
   vtkIdType NumberOfShadowCullings = 0;
   double LastShadowCullingTime = 0.0;
   vtkIdType NumberOfCulledShadowRaysLastFrame = 0;
+  vtkIdType NumberOfUmbraShadowRaysLastFrame = 0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;

@@ -40,6 +40,14 @@ void main()
 }
 )";
 
+bool LittleEndian()
+{
+  const uint32_t one = 1u;
+  uint8_t first;
+  std::memcpy(&first, &one, 1);
+  return first == 1u;
+}
+
 // Model (re-centred on `c`) to clip: worldToClip * translate(c), composed in double and written
 // column-major for GL.
 void ModelToClip(const double worldToClip[16], const glm::dvec3& c, float mcdc[16])
@@ -195,17 +203,18 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
     }
     this->Array->Release();
 
-    this->Pixels.resize(4 * static_cast<size_t>(w) * h);
+    ids.resize(static_cast<size_t>(w) * h);
     // (RGBA8 rows are 4-byte aligned: GL's default pack alignment fits.)
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, this->Pixels.data());
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, ids.data());
   }
   state->PopFramebufferBindings();
-  ids.resize(static_cast<size_t>(w) * h);
-  for (size_t p = 0; p < ids.size(); ++p)
+  if (!LittleEndian())
   {
-    const uint8_t* b = &this->Pixels[4 * p];
-    ids[p] =
-      uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
+    for (uint32_t& id : ids) // R, G, B, A are the id's bytes from the lowest
+    {
+      const uint8_t* b = reinterpret_cast<const uint8_t*>(&id);
+      id = uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
+    }
   }
   return true;
 }

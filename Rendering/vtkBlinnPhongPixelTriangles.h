@@ -66,7 +66,6 @@ private:
   vtkOpenGLRenderWindow* Context = nullptr;
   unsigned long long Scene = 0; // the scene whose vertices are uploaded (0: none)
   int Size[2] = { 0, 0 };
-  std::vector<uint8_t> Pixels;
 };
 
 #endif

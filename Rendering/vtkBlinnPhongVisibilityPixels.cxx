@@ -58,7 +58,6 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
     this->UploadStamp = table->Stamp;
     return;
   }
-  std::fill(target.begin(), target.end(), 1.0f);
   const bool rasterized = raster && this->RasterLayer(ren, inv->GetData());
   inv->Invert();
   glm::dvec4 col[4];
@@ -85,6 +84,8 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
       {
         // Row j of layer r / h: the opaque meshes, or one translucent mesh.
         const vtkIdType j = r % h, layer = r / h;
+        const size_t row = (static_cast<size_t>(layer) * h + j) * w;
+        std::fill(out + row * stride, out + (row + w) * stride, 1.0f); // (each task its rows)
         const uint32_t* ids = rasterized && layer == 0 ? &this->PixelIds[size_t(j) * w] : nullptr;
         // The row's near and far points are affine in x: inv (x, y, -+1, 1) = x c0 + base.
         const double y = 2.0 * (j + 0.5) / h - 1.0;
@@ -142,7 +143,7 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
           }
           if (hits[k].Mesh >= 0)
           {
-            const size_t pix = (static_cast<size_t>(layer) * h + j) * w + column[k];
+            const size_t pix = row + column[k];
             const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
             batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
             ++found;

@@ -275,16 +275,26 @@ struct OcclusionTarget
   uint32_t Point;
   int32_t Slot;
   float Blocked;
+  bool Proved = false; // shadow culling proved it blocked: not to be traced
 };
+
+// A light's visibility value from its ray's transmission (0: blocked; 1: unblocked).
+inline float ShadowValue(float blocked, float passed)
+{
+  return 1.0f - (1.0f - blocked) * (1.0f - passed);
+}
 
 // The occlusion rays of one shading point, in order: one towards each light that casts a shadow
 // and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, target)` gets each
 // finite ray (re-centred frame); non-finite rays are counted in `skipped` and not emitted (their
 // point stays unshadowed). `unblocked`: the point's triangle's row of shadow culling (one cell
 // mask per light; null: none): a light whose mask covers the point's cell needs no ray.
+// `umbra`: the row of cells proved blocked: such a ray is emitted with target.Proved (its value
+// is the blocked one; it is not to be traced).
 template <typename Emit>
 void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm::dvec3& center,
-  const ShadePoint& sp, uint32_t point, const uint32_t* unblocked, RayCounts& counts, Emit&& emit)
+  const ShadePoint& sp, uint32_t point, const uint32_t* unblocked, const uint32_t* umbra,
+  RayCounts& counts, Emit&& emit)
 {
   const glm::dvec3 pLocal = sp.P - center;
   // The point's error bound covers its own arithmetic, but Embree's float triangle test at a
@@ -295,8 +305,8 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   const double floor = 4.0 * std::numeric_limits<float>::epsilon() *
     std::max({ std::fabs(pLocal.x), std::fabs(pLocal.y), std::fabs(pLocal.z) });
   const glm::dvec3 error(std::max({ floor, sp.Error.x, sp.Error.y, sp.Error.z }));
-  auto send = [&](
-                const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot, float blocked)
+  auto send = [&](const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot,
+                float blocked, bool proved)
   {
     const float tf =
       tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
@@ -305,7 +315,15 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       ++counts.Skipped;
       return;
     }
-    emit(org, dir, tf, OcclusionTarget{ point, slot, blocked });
+    counts.Culled += proved ? 1 : 0;
+    counts.Umbra += proved ? 1 : 0;
+    emit(org, dir, tf, OcclusionTarget{ point, slot, blocked, proved });
+  };
+  auto covers = [&](const uint32_t* masks, size_t li)
+  {
+    return masks &&
+      (masks[li] == ShadowCulling::AllCells ||
+        (sp.Cell >= 0 && sp.Cell < 32 && ShadowCulling::Covers(masks[li], sp.Cell)));
   };
   if (scene.Shadows)
   {
@@ -319,17 +337,16 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
       }
-      if (unblocked &&
-        (unblocked[li] == ShadowCulling::AllCells ||
-          (sp.Cell >= 0 && sp.Cell < 32 && ShadowCulling::Covers(unblocked[li], sp.Cell))))
+      if (covers(unblocked, li))
       {
         ++counts.Culled; // nothing can block it: visible
         continue;
       }
-      // Up to (just short of) a positional light; to infinity towards a directional one.
+      // Up to (just short of) a positional light; to infinity towards a directional one. In an
+      // umbra the ray is built (it may be out of range, hence skipped) but not traced.
       const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
       send(OffsetRayOrigin(pLocal, error, sp.Ng, l), l, tfar, static_cast<int>(li),
-        static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)));
+        static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)), covers(umbra, li));
     }
   }
   if (scene.AOSamples > 0 && scene.Terms.Ambient)
@@ -338,7 +355,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
     for (int s = 0; s < scene.AOSamples; ++s)
     {
       const glm::dvec3 w = hemisphere(s);
-      send(OffsetRayOrigin(pLocal, error, sp.Ng, w), w, aoDistance, -1, 1.0f);
+      send(OffsetRayOrigin(pLocal, error, sp.Ng, w), w, aoDistance, -1, 1.0f, false);
     }
   }
 }
@@ -401,12 +418,19 @@ void RayService::ComputeVisibility(
   for (size_t i = 0; i < n; ++i)
   {
     const int32_t tri = points[i].Triangle;
-    const uint32_t* row = tri >= 0 && static_cast<size_t>(tri) < culled
-      ? in.Unblocked.data() + static_cast<size_t>(tri) * lights
-      : nullptr;
-    EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i), row, counts,
+    const bool known = tri >= 0 && static_cast<size_t>(tri) < culled;
+    const size_t at = static_cast<size_t>(tri) * lights;
+    const uint32_t* row = known ? in.Unblocked.data() + at : nullptr;
+    const uint32_t* umbra = known && !in.Umbra.empty() ? in.Umbra.data() + at : nullptr;
+    EmitOcclusionRays(sc, aoDistance, in.Center, points[i], static_cast<uint32_t>(i), row, umbra,
+      counts,
       [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
       {
+        if (t.Proved)
+        {
+          out[t.Point][t.Slot] = ShadowValue(t.Blocked, 0.0f); // what its ray would find
+          return;
+        }
         rays.push_back(MakeOcclusionRay(org, dir, tfar));
         targets.push_back(t);
       });
@@ -431,7 +455,7 @@ void RayService::ComputeVisibility(
       ++counts.Shadow;
       if (passed < 1.0f)
       {
-        out[t.Point][t.Slot] = 1.0f - (1.0f - t.Blocked) * (1.0f - passed);
+        out[t.Point][t.Slot] = ShadowValue(t.Blocked, passed);
       }
     }
     else
@@ -458,7 +482,7 @@ void RayService::OcclusionRays(
   const ShadePoint& sp, std::vector<OcclusionRay>& rays, RayCounts& counts) const
 {
   const Internals& in = *this->Internal;
-  EmitOcclusionRays(in.Data, in.AODistance(), in.Center, sp, 0, nullptr, counts,
+  EmitOcclusionRays(in.Data, in.AODistance(), in.Center, sp, 0, nullptr, nullptr, counts,
     [&](const glm::dvec3& org, const glm::dvec3& dir, float tfar, const OcclusionTarget& t)
     {
       OcclusionRay r;

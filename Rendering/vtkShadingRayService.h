@@ -90,7 +90,8 @@ struct RayCounts
   long long Shadow = 0;
   long long AO = 0;
   long long Skipped = 0; ///< not traced because they were not finite
-  long long Culled = 0;  ///< shadow rays not cast: shadow culling proved them unblocked
+  long long Culled = 0;  ///< shadow rays not cast: shadow culling proved their outcome
+  long long Umbra = 0;   ///< of Culled, those it proved blocked (the rest: unblocked)
   long long Total() const { return this->Primary + this->Shadow + this->AO; }
   RayCounts& operator+=(const RayCounts& o)
   {
@@ -99,6 +100,7 @@ struct RayCounts
     this->AO += o.AO;
     this->Skipped += o.Skipped;
     this->Culled += o.Culled;
+    this->Umbra += o.Umbra;
     return *this;
   }
 };
@@ -225,9 +227,12 @@ public:
    * Shadow culling (vtkShadingShadowCulling.h): the (triangle, light) pairs whose shadow rays no
    * triangle of the scene can block. ComputeVisibility casts no shadow ray from a point on such
    * a triangle (ShadePoint::Triangle) towards such a light: its value is 1, as the ray would
-   * have found, and RayCounts::Culled counts it. It depends only on the geometry and the lights'
-   * positions, directions and shadow casting, so it is kept until SetScene, or a SetLighting
-   * that changes those (IsShadowCullingStale()).
+   * have found, and RayCounts::Culled counts it. Conversely, the cells of triangles whose every
+   * ray towards a light crosses an opaque closed mesh (a ball inside it, ShadowCulling::
+   * ClassifyBlocked) cast no ray either: their value is the blocked one, as the ray would have
+   * found (RayCounts::Umbra counts them, among the culled). It depends only on the geometry,
+   * the meshes' opacities and the lights' positions, directions and shadow casting, so it is
+   * kept until SetScene, or a SetLighting that changes those (IsShadowCullingStale()).
    * - PrepareShadowCulling() (not thread-safe): after a new scene, builds the culling hierarchy;
    *   forgets the pairs of other lights. Returns false when there is nothing to cull (no
    *   shadows, no scene).

@@ -3,6 +3,8 @@
 #include "vtkShadingRayService.h"
 #include "vtkShadingRayServiceInternals.h"
 
+#include <algorithm>
+
 namespace vtkShadingCore
 {
 
@@ -54,13 +56,38 @@ bool RayService::PrepareShadowCulling()
       }
     }
     in.Culler.Build(corners);
+    in.Culler.SetBalls(in.InnerBalls());
     in.CullerBuilt = true;
   }
   in.CullingKey = in.ShadowCullingKey();
   in.Unblocked.assign(in.TriMesh.size() * in.Data.Lights.size(), 0);
   in.ShadowFree.assign(in.TriMesh.size(), 0);
+  in.Umbra.assign(in.Culler.HasBalls() ? in.Unblocked.size() : 0, 0);
   ++in.Cullings;
   return true;
+}
+
+// A ball inside each opaque closed mesh (ShadowCulling::InnerBall), in the culler's coordinates.
+std::vector<ShadowCulling::Ball> RayService::Internals::InnerBalls() const
+{
+  std::vector<ShadowCulling::Ball> balls;
+  for (size_t k = 0; k < this->Data.Meshes.size(); ++k)
+  {
+    const ReferenceMesh& m = this->Data.Meshes[k];
+    if (k >= this->Opacity.size() || this->Opacity[k] < 1.0f)
+    {
+      continue; // a translucent mesh transmits: it proves no umbra
+    }
+    std::vector<glm::dvec3> points(m.Points.size());
+    std::transform(m.Points.begin(), m.Points.end(), points.begin(),
+      [this](const glm::dvec3& p) { return glm::dvec3(this->EmbreeVertex(p)); });
+    ShadowCulling::Ball ball;
+    if (ShadowCulling::InnerBall(points, m.Triangles, ball))
+    {
+      balls.push_back(ball);
+    }
+  }
+  return balls;
 }
 
 void RayService::CullShadows(int32_t begin, int32_t end) const
@@ -91,6 +118,13 @@ void RayService::CullShadows(int32_t begin, int32_t end) const
         : (len > 0.0 ? in.Culler.Classify(t, light.ToLight / len, false, reach) : 0u);
       in.Unblocked[static_cast<size_t>(t) * nl + li] = cells;
       all &= cells;
+      if (!in.Umbra.empty() && cells != ShadowCulling::AllCells)
+      {
+        const uint32_t blocked = light.Positional
+          ? in.Culler.ClassifyBlocked(t, light.Position - in.Center, true)
+          : (len > 0.0 ? in.Culler.ClassifyBlocked(t, light.ToLight / len, false) : 0u);
+        in.Umbra[static_cast<size_t>(t) * nl + li] = blocked & ~cells;
+      }
     }
     in.ShadowFree[t] = all;
   }
@@ -133,7 +167,8 @@ int RayService::GetNumberOfShadowCullings() const
 size_t RayService::GetShadowCullingMemory() const
 {
   const Internals& in = *this->Internal;
-  return in.Culler.GetMemory() + (in.Unblocked.capacity() + in.ShadowFree.capacity()) * 4 +
+  return in.Culler.GetMemory() +
+    (in.Unblocked.capacity() + in.ShadowFree.capacity() + in.Umbra.capacity()) * 4 +
     in.CullingKey.capacity() * sizeof(double);
 }
 

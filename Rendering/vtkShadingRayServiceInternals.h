@@ -45,6 +45,9 @@ struct RayService::Internals
   std::vector<double> CullingKey;
   std::vector<uint32_t> Unblocked;
   std::vector<uint32_t> ShadowFree;
+  // Per (triangle, light), like Unblocked: the cells all of whose rays an opaque closed mesh
+  // blocks (ShadowCulling::ClassifyBlocked), none of them in Unblocked's.
+  std::vector<uint32_t> Umbra;
   int Cullings = 0;
   // PrepareFacing's table: each triangle's face normal and centroid (FacesAway's arithmetic,
   // FacingOf).
@@ -84,6 +87,7 @@ struct RayService::Internals
   void Recentre(const ReferenceScene& scene);
   void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
   std::vector<double> ShadowCullingKey() const;
+  std::vector<ShadowCulling::Ball> InnerBalls() const;
   // A point as Embree holds it: re-centred, in float; NaN out of Embree's range (kEmbreeLargest:
   // Embree skips the triangles that use it, as it skips the non-finite ones).
   glm::vec3 EmbreeVertex(const glm::dvec3& p) const
@@ -97,6 +101,7 @@ struct RayService::Internals
     std::vector<double>().swap(this->CullingKey);
     std::vector<uint32_t>().swap(this->Unblocked);
     std::vector<uint32_t>().swap(this->ShadowFree);
+    std::vector<uint32_t>().swap(this->Umbra);
   }
   void ForgetShadowCulling()
   {

@@ -390,7 +390,7 @@ size_t ShadowCulling::GetMemory() const
 {
   return this->Corners.capacity() * sizeof(glm::dvec3) +
     this->Centroids.capacity() * sizeof(glm::dvec3) + this->Order.capacity() * sizeof(int32_t) +
-    this->Nodes.capacity() * sizeof(Node);
+    this->Nodes.capacity() * sizeof(Node) + this->Balls.capacity() * sizeof(Ball);
 }
 
 } // namespace vtkShadingCore

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace vtkShadingCore
@@ -77,6 +78,38 @@ public:
   static bool Covers(uint32_t mask, int cell) { return mask == AllCells || ((mask >> cell) & 1u); }
   ///@}
 
+  ///@{
+  /**
+   * The converse proof, for umbrae: that every shadow ray from a cell is blocked.
+   *
+   * A closed mesh (each edge, once coincident float corners are merged, shared by exactly two of
+   * its triangles) has an inside: a path between two points crosses it an odd number of times
+   * exactly when one of them is inside. InnerBall finds a ball inside such a mesh (centred on a
+   * point the parity of a ray proves inside, its radius the distance to the nearest triangle).
+   * A segment from any point to a light outside the mesh's box that meets the ball therefore
+   * crosses the mesh between the ball and the light: an opaque mesh blocks it. The segments from
+   * a convex cell to a point (or along a direction) that meet a ball form a convex set, so the
+   * cell's corners decide for the whole cell. The ball is shrunk by 4 margins (ray origin
+   * offsets, float rays), and the light must clear the box by 2 margins plus 1e-6 of its
+   * distance (the rays stop 1e-7 short of a positional light).
+   *
+   * SetBalls: those of the scene's opaque closed meshes (in the coordinates of Build).
+   * ClassifyBlocked: the mask of cells (Classify's) all of whose rays towards the light are
+   * blocked; AllCells for the whole triangle. Cells only for large triangles, as Classify.
+   */
+  struct Ball
+  {
+    glm::dvec3 C{ 0.0 };
+    double R = 0.0;
+    glm::dvec3 Lo{ 0.0 }, Hi{ 0.0 }; // the mesh's box
+  };
+  static bool InnerBall(
+    const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball);
+  void SetBalls(std::vector<Ball> balls) { this->Balls = std::move(balls); }
+  bool HasBalls() const { return !this->Balls.empty(); }
+  uint32_t ClassifyBlocked(int32_t t, const glm::dvec3& light, bool positional) const;
+  ///@}
+
   /// Bytes held (corners and hierarchy).
   size_t GetMemory() const;
 
@@ -99,6 +132,10 @@ private:
   std::vector<int32_t> Order; // triangles with finite corners, in leaf order
   std::vector<glm::dvec3> Centroids;
   std::vector<Node> Nodes;
+  std::vector<Ball> Balls;
+  /// Whether every ray from the points of convex hull(corners) towards the light meets `b`.
+  bool AllMeet(const glm::dvec3* corners, int n, const Ball& b, const glm::dvec3& light,
+    bool positional) const;
   double Margin = 0.0; // larger than any ray origin's offset and the float tests' rounding
   double Extent = 0.0; // the diagonal of the triangles' box
 };

@@ -77,6 +77,55 @@ inline vtkShadingCore::ReferenceMesh Sphere(const glm::dvec3& c, double r, int s
   return m;
 }
 
+/// A torus (closed, its centre outside it) around the z axis through c: radii R and r.
+inline vtkShadingCore::ReferenceMesh Torus(const glm::dvec3& c, double R, double r, int n, int k)
+{
+  const double pi = 3.14159265358979323846;
+  vtkShadingCore::ReferenceMesh m;
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = 2.0 * pi * i / n;
+    for (int j = 0; j < k; ++j)
+    {
+      const double b = 2.0 * pi * j / k;
+      const glm::dvec3 n0(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b));
+      m.Points.push_back(c + R * glm::dvec3(std::cos(a), std::sin(a), 0.0) + r * n0);
+      m.Normals.push_back(n0);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < k; ++j)
+    {
+      const unsigned a = i * k + j, b = ((i + 1) % n) * k + j, c2 = i * k + (j + 1) % k,
+                     d = ((i + 1) % n) * k + (j + 1) % k;
+      m.Triangles.push_back({ a, b, d });
+      m.Triangles.push_back({ a, d, c2 });
+    }
+  }
+  return m;
+}
+
+/// An axis-aligned box [lo, hi], closed: 8 corners, 12 outward triangles, face normals unset
+/// (zero: the face normal is used).
+inline vtkShadingCore::ReferenceMesh Box(const glm::dvec3& lo, const glm::dvec3& hi)
+{
+  vtkShadingCore::ReferenceMesh m;
+  for (int k = 0; k < 8; ++k)
+  {
+    m.Points.push_back(glm::dvec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z));
+    m.Normals.push_back(glm::dvec3(0.0));
+  }
+  const unsigned quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& q : quads)
+  {
+    m.Triangles.push_back({ q[0], q[1], q[2] });
+    m.Triangles.push_back({ q[0], q[2], q[3] });
+  }
+  return m;
+}
+
 } // namespace vtkShadingCoreTest
 
 #endif

@@ -47,6 +47,7 @@ struct Case
   std::string Name;
   ReferenceScene Scene;
   double MinCulledFraction; // of the shadow rays the uncut service casts
+  bool Umbra = false;       // whether an opaque closed mesh proves some rays blocked
 };
 
 ReferenceScene Shadowed(std::vector<ReferenceMesh> meshes, std::vector<BlinnPhongLight> lights)
@@ -66,7 +67,7 @@ std::vector<Case> Cases()
     Shadowed(
       { Grid(dvec3(-4, -4, 0), 8.0 * x, 8.0 * y, 24), Sphere(dvec3(0.3, -0.2, 1.2), 0.7, 32, 16) },
       { Point(dvec3(1.0, 0.5, 4.0)), Sun(dvec3(-0.6, 0.3, 1.0)) }),
-    0.5 });
+    0.5, true });
   // A closed box seen from inside, lit from inside: every wall sees the others.
   std::vector<ReferenceMesh> room;
   room.push_back(Grid(dvec3(-1, -1, -1), 2.0 * x, 2.0 * y, 6));
@@ -76,7 +77,7 @@ std::vector<Case> Cases()
   room.push_back(Grid(dvec3(-1, -1, -1), 2.0 * y, 2.0 * z, 6));
   room.push_back(Grid(dvec3(1, -1, -1), 2.0 * z, 2.0 * y, 6));
   room.push_back(Sphere(dvec3(0.2, 0.1, -0.5), 0.3, 16, 8));
-  cases.push_back({ "room", Shadowed(room, { Point(dvec3(0.3, -0.4, 0.6)) }), 0.2 });
+  cases.push_back({ "room", Shadowed(room, { Point(dvec3(0.3, -0.4, 0.6)) }), 0.2, true });
   // A concave fold (a V-shaped valley) under a low light: one slope shadows the other.
   cases.push_back({ "fold",
     Shadowed({ Grid(dvec3(0, 0, 0), dvec3(-2, 0, 1), 3.0 * y, 8),
@@ -128,12 +129,36 @@ std::vector<Case> Cases()
     }
   }
   far.Lights[0].Position += offset;
-  cases.push_back({ "far from the origin", far, 0.5 });
+  cases.push_back({ "far from the origin", far, 0.5, true });
   // A light on the ground's plane, and one just above it.
   cases.push_back({ "light on the surface",
     Shadowed({ Grid(dvec3(-2, -2, 0), 4.0 * x, 4.0 * y, 8), Sphere(dvec3(0, 0, 0.5), 0.3, 12, 6) },
       { Point(dvec3(1.0, 0.5, 0.0)), Point(dvec3(-1.0, 0.5, 1e-4)) }),
-    0.0 });
+    0.0, true });
+  // Umbrae (vtkShadingShadowUmbra.cxx): what proves a ray blocked, and what must not.
+  ReferenceScene translucent = cases[0].Scene;
+  translucent.Meshes[1].Opacity = 0.5; // transmits: no umbra
+  cases.push_back({ "translucent ball", translucent, 0.5 });
+  const ReferenceMesh ground = Grid(dvec3(-3, -3, 0), 6.0 * x, 6.0 * y, 12);
+  cases.push_back({ "torus (its centre outside)",
+    Shadowed({ ground, vtkShadingCoreTest::Torus(dvec3(0, 0, 1), 0.8, 0.3, 32, 12) },
+      { Point(dvec3(0.5, 0.3, 4.0)) }),
+    0.3 });
+  cases.push_back({ "box over ground",
+    Shadowed({ ground, vtkShadingCoreTest::Box(dvec3(-0.5, -0.4, 0.6), dvec3(0.6, 0.5, 1.4)) },
+      { Point(dvec3(0.5, 0.3, 4.0)), Sun(dvec3(0.4, -0.2, 1.0)) }),
+    0.3, true });
+  ReferenceMesh inverted = Sphere(dvec3(0.1, 0.2, 0.0), 0.8, 24, 12); // through the ground
+  for (glm::u32vec3& t : inverted.Triangles)
+  {
+    std::swap(t.y, t.z);
+  }
+  cases.push_back({ "inverted ball through the ground",
+    Shadowed({ ground, inverted }, { Point(dvec3(0.5, 0.3, 4.0)) }), 0.3, true });
+  cases.push_back({ "light inside a ball",
+    Shadowed({ ground, Sphere(dvec3(0, 0, 1.5), 0.6, 24, 12) },
+      { Point(dvec3(0.1, 0.0, 1.6)), Point(dvec3(1.5, 0.5, 3.0)) }),
+    0.0, true });
   return cases;
 }
 
@@ -220,11 +245,13 @@ TEST(ShadowCulling, CulledValuesEqualTracedValues)
       shadowed += a[i] < 1.0f ? 1 : 0;
     }
     const double fraction = tc.Shadow > 0 ? double(cc.Culled) / tc.Shadow : 0.0;
-    std::printf("%-22s %zu values, %zu shadowed, %lld rays traced, %lld with culling, %lld "
-                "culled (%.1f %%), %zu differ\n",
+    std::printf("%-32s %zu values, %zu shadowed, %lld rays traced, %lld with culling, %lld "
+                "culled (%.1f %%; %lld proved blocked), %zu differ\n",
       c.Name.c_str(), a.size(), shadowed, tc.Shadow, cc.Shadow, cc.Culled, 100.0 * fraction,
-      differ);
+      cc.Umbra, differ);
     EXPECT_EQ(differ, 0u) << c.Name;
+    EXPECT_EQ(cc.Umbra > 0, c.Umbra) << c.Name << ": rays proved blocked";
+    EXPECT_LE(cc.Umbra, cc.Culled) << c.Name;
     EXPECT_EQ(tc.Culled, 0) << c.Name;
     EXPECT_EQ(cc.Shadow + cc.Culled, tc.Shadow) << c.Name << ": every ray is cast or culled";
     EXPECT_GE(fraction, c.MinCulledFraction) << c.Name;
@@ -393,4 +420,79 @@ TEST(ShadowCulling, CellsOfALargeTrianglePartlyInShadow)
   EXPECT_FALSE(c.Unblocked(0, light, true, 0.0));
   // The square itself sees the light unblocked.
   EXPECT_EQ(c.Classify(1, light, true, 0.0), ShadowCulling::AllCells);
+}
+
+// The ball an umbra is proved with: only inside a closed mesh (coincident corners merged),
+// never for an open, non-manifold or non-finite one, or one whose centre lies outside it.
+TEST(ShadowCulling, InnerBallOnlyInsideClosedMeshes)
+{
+  auto ball = [](const ReferenceMesh& m, ShadowCulling::Ball& b)
+  { return ShadowCulling::InnerBall(m.Points, m.Triangles, b); };
+  ShadowCulling::Ball b;
+  const ReferenceMesh sphere = Sphere(dvec3(0.0, 0.0, 1.5), 0.6, 24, 12);
+  ASSERT_TRUE(ball(sphere, b));
+  EXPECT_LT(glm::length(b.C - dvec3(0.0, 0.0, 1.5)), 1e-9);
+  // Inside every triangle's plane (the sphere is convex): the ball touches none.
+  EXPECT_GT(b.R, 0.9 * 0.6);
+  for (const glm::u32vec3& t : sphere.Triangles)
+  {
+    const dvec3 a = sphere.Points[t.x];
+    const dvec3 n = glm::normalize(glm::cross(sphere.Points[t.y] - a, sphere.Points[t.z] - a));
+    EXPECT_GE(std::fabs(glm::dot(n, b.C - a)), b.R * (1.0 - 1e-12));
+  }
+  const ReferenceMesh box = vtkShadingCoreTest::Box(dvec3(-0.5, -0.4, 0.6), dvec3(0.6, 0.5, 1.4));
+  ASSERT_TRUE(ball(box, b));
+  EXPECT_LE(b.R, 0.4 + 1e-12); // half the smallest side
+  EXPECT_GT(b.R, 0.3);
+  // A seam split as a normals filter splits it (the same corner twice) is still closed.
+  ReferenceMesh split = sphere;
+  const unsigned first = static_cast<unsigned>(split.Points.size());
+  for (int j = 0; j <= 12; ++j)
+  {
+    split.Points.push_back(split.Points[24 * j]);
+    split.Normals.push_back(split.Normals[24 * j]);
+  }
+  for (glm::u32vec3& t : split.Triangles)
+  {
+    for (unsigned* v : { &t.x, &t.y, &t.z })
+    {
+      // The triangles of the last slice use the copies of meridian 0.
+      const bool lastSlice = (t.x % 24 == 23 || t.y % 24 == 23 || t.z % 24 == 23);
+      if (lastSlice && *v % 24 == 0 && *v < first)
+      {
+        *v = first + *v / 24;
+      }
+    }
+  }
+  int copies = 0;
+  for (const glm::u32vec3& t : split.Triangles)
+  {
+    copies += (t.x >= first) + (t.y >= first) + (t.z >= first);
+  }
+  ASSERT_GT(copies, 0);
+  EXPECT_TRUE(ball(split, b));
+  // Not closed: a triangle missing, or one edge on three triangles.
+  ReferenceMesh open = sphere;
+  open.Triangles.pop_back();
+  EXPECT_FALSE(ball(open, b));
+  ReferenceMesh fin = sphere;
+  fin.Points.push_back(dvec3(0.0, 0.0, 3.0));
+  fin.Triangles.push_back(
+    { fin.Triangles[0].x, fin.Triangles[0].y, static_cast<unsigned>(fin.Points.size() - 1) });
+  fin.Triangles.push_back(
+    { fin.Triangles[0].y, fin.Triangles[0].x, static_cast<unsigned>(fin.Points.size() - 1) });
+  EXPECT_FALSE(ball(fin, b));
+  // Closed, but the centre is in the hole.
+  EXPECT_FALSE(ball(vtkShadingCoreTest::Torus(dvec3(0, 0, 1), 0.8, 0.3, 32, 12), b));
+  // A corner Embree does not hold (non-finite), an out-of-range index, a collapsed edge.
+  ReferenceMesh nan = sphere;
+  nan.Points[5].x = std::nan("");
+  EXPECT_FALSE(ball(nan, b));
+  ReferenceMesh range = sphere;
+  range.Triangles[3].y = 100000u;
+  EXPECT_FALSE(ball(range, b));
+  ReferenceMesh collapsed = sphere;
+  collapsed.Triangles[7].y = collapsed.Triangles[7].x;
+  EXPECT_FALSE(ball(collapsed, b));
+  EXPECT_FALSE(ball(ReferenceMesh(), b));
 }

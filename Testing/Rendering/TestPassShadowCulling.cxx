@@ -86,10 +86,11 @@ TEST(PassShadowCulling, SameImagesWithFewerRays)
   for (int f : kFrequencies)
   {
     CullingScene on(true, f), off(false, f);
-    long long cast[2] = { 0, 0 }, culled = 0;
+    long long cast[2] = { 0, 0 }, culled = 0, umbra = 0;
     long shadowed = 0;
-    // The first frame, an orbit step, a light move, a sphere move, a colour change.
-    for (int step = 0; step < 5; ++step)
+    // The first frame, an orbit step, a light move, a sphere move, a colour change, and the
+    // sphere turning translucent (its umbra must go).
+    for (int step = 0; step < 6; ++step)
     {
       for (CullingScene* c : { &on, &off })
       {
@@ -109,12 +110,23 @@ TEST(PassShadowCulling, SameImagesWithFewerRays)
         {
           c->Ground->GetProperty()->SetDiffuseColor(0.9, 0.7, 0.5);
         }
+        else if (step == 5)
+        {
+          c->Ball->GetProperty()->SetOpacity(0.5);
+        }
       }
       const Image a = on.S.Render(), b = off.S.Render();
       EXPECT_EQ(a.RGBA, b.RGBA) << vtkBlinnPhongPass::GetFrequencyAsString(f) << ", step " << step;
       cast[0] += static_cast<long long>(on.S.Pass->GetNumberOfShadowRaysLastFrame());
       cast[1] += static_cast<long long>(off.S.Pass->GetNumberOfShadowRaysLastFrame());
       culled += static_cast<long long>(on.S.Pass->GetNumberOfCulledShadowRaysLastFrame());
+      const long long inUmbra = on.S.Pass->GetNumberOfUmbraShadowRaysLastFrame();
+      EXPECT_LE(inUmbra, on.S.Pass->GetNumberOfCulledShadowRaysLastFrame());
+      umbra += step < 5 ? inUmbra : 0;
+      if (step == 5)
+      {
+        EXPECT_EQ(inUmbra, 0) << "a translucent sphere proves no umbra";
+      }
       EXPECT_EQ(off.S.Pass->GetNumberOfCulledShadowRaysLastFrame(), 0);
       if (step == 0)
       {
@@ -128,9 +140,9 @@ TEST(PassShadowCulling, SameImagesWithFewerRays)
         shadowed = CountDifferingPixels(plain, b, 8);
       }
     }
-    std::printf("%-8s shadow rays: %lld without culling, %lld with (%lld culled); %ld pixels "
-                "shadowed\n",
-      vtkBlinnPhongPass::GetFrequencyAsString(f), cast[1], cast[0], culled, shadowed);
+    std::printf("%-8s shadow rays: %lld without culling, %lld with (%lld culled, %lld in "
+                "umbrae); %ld pixels shadowed\n",
+      vtkBlinnPhongPass::GetFrequencyAsString(f), cast[1], cast[0], culled, umbra, shadowed);
     EXPECT_GT(shadowed, 100) << "the scene must have shadows to lose";
     if (f == vtkBlinnPhongPass::VERTEX)
     {
@@ -144,6 +156,7 @@ TEST(PassShadowCulling, SameImagesWithFewerRays)
       EXPECT_LT(cast[0], cast[1] * (f == vtkBlinnPhongPass::FACE ? 3 : 1) / 4)
         << vtkBlinnPhongPass::GetFrequencyAsString(f);
       EXPECT_GT(culled, 0);
+      EXPECT_GT(umbra, 0) << "the opaque sphere's umbra on the ground";
     }
   }
 }

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// ShadowCulling's converse proof: cells all of whose shadow rays an opaque closed mesh blocks
+// (see vtkShadingShadowCulling.h).
+#include "vtkShadingShadowCulling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+namespace vtkShadingCore
+{
+
+namespace
+{
+bool Finite(const glm::dvec3& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// The point of triangle (a, b, c) nearest to p (by the regions of the triangle's plane).
+glm::dvec3 Nearest(
+  const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
+{
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return a;
+  }
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+// The parity of the crossings of the ray o + t d (t > 0) with the triangles: 1 or 0, or -1 when
+// a crossing is too near an edge, a corner, the origin or grazing to count with certainty.
+int CrossingParity(const std::vector<glm::dvec3>& points,
+  const std::vector<glm::u32vec3>& triangles, const glm::dvec3& o, const glm::dvec3& d)
+{
+  int parity = 0;
+  for (const glm::u32vec3& t : triangles)
+  {
+    const glm::dvec3 &a = points[t.x], e1 = points[t.y] - a, e2 = points[t.z] - a;
+    const glm::dvec3 p = glm::cross(d, e2);
+    const double det = glm::dot(e1, p);
+    const double scale = glm::length(e1) * glm::length(e2);
+    const glm::dvec3 s = o - a;
+    const glm::dvec3 q = glm::cross(s, e1);
+    if (!(std::fabs(det) > 1e-7 * scale))
+    {
+      return -1; // (nearly) parallel to a triangle's plane: unsure
+    }
+    const double u = glm::dot(s, p) / det, v = glm::dot(d, q) / det, w = glm::dot(e2, q) / det;
+    constexpr double tol = 1e-7;
+    if (u < -tol || v < -tol || u + v > 1.0 + tol || w < -tol)
+    {
+      continue; // clearly missed
+    }
+    if (u <= tol || v <= tol || u + v >= 1.0 - tol || w <= tol)
+    {
+      return -1; // on an edge, a corner or at the origin: unsure
+    }
+    parity ^= 1;
+  }
+  return parity;
+}
+}
+
+bool ShadowCulling::InnerBall(
+  const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball)
+{
+  if (triangles.size() < 4)
+  {
+    return false;
+  }
+  // Coincident corners are one vertex (a seam split for its normals is still closed). A
+  // coordinate within 1e-9 of the mesh's magnitude of 0 counts as 0: a pole's corners computed
+  // as r sin(pi) cos(phi) differ by 1e-17, far below any float test's resolution.
+  double magnitude = 0.0;
+  for (const glm::dvec3& p : points)
+  {
+    magnitude = std::max({ magnitude, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z) });
+  }
+  auto snap = [&](double x) { return std::fabs(x) <= 1e-9 * magnitude ? 0.0 : x; };
+  std::vector<uint32_t> order(points.size());
+  for (uint32_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  auto key = [&](uint32_t i)
+  { return std::make_tuple(snap(points[i].x), snap(points[i].y), snap(points[i].z)); };
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+  std::vector<uint32_t> same(points.size());
+  for (size_t k = 0; k < order.size(); ++k)
+  {
+    same[order[k]] = k > 0 && key(order[k]) == key(order[k - 1]) ? same[order[k - 1]] : order[k];
+  }
+  std::vector<uint64_t> edges;
+  edges.reserve(3 * triangles.size());
+  ball.Lo = glm::dvec3(std::numeric_limits<double>::infinity());
+  ball.Hi = -ball.Lo;
+  for (const glm::u32vec3& t : triangles)
+  {
+    const uint32_t ids[3] = { t.x, t.y, t.z };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] >= points.size() || !Finite(points[ids[k]]))
+      {
+        return false; // a triangle Embree does not hold: the surface has a hole
+      }
+      ball.Lo = glm::min(ball.Lo, points[ids[k]]);
+      ball.Hi = glm::max(ball.Hi, points[ids[k]]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const uint32_t a = same[ids[k]], b = same[ids[(k + 1) % 3]];
+      if (a == b)
+      {
+        return false; // a collapsed edge
+      }
+      edges.push_back((uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (size_t k = 0; k < edges.size(); k += 2)
+  {
+    if (k + 1 >= edges.size() || edges[k] != edges[k + 1] ||
+      (k + 2 < edges.size() && edges[k + 2] == edges[k]))
+    {
+      return false; // an edge on one triangle, or on more than two: not closed
+    }
+  }
+  // The centre: the corners' mean or the box's centre, whichever is deeper inside. Inside means
+  // an odd number of crossings along at least two of three rays and no ray with an even number
+  // (a ray that meets an edge or grazes a plane is not counted).
+  glm::dvec3 mean(0.0);
+  for (const glm::u32vec3& t : triangles)
+  {
+    mean += (points[t.x] + points[t.y] + points[t.z]) / (3.0 * double(triangles.size()));
+  }
+  const glm::dvec3 directions[3] = { glm::normalize(glm::dvec3(0.5390, 0.7193, 0.4381)),
+    glm::normalize(glm::dvec3(-0.3041, 0.2357, 0.9230)),
+    glm::normalize(glm::dvec3(0.8106, -0.5112, 0.2857)) };
+  ball.R = 0.0;
+  for (const glm::dvec3& c : { mean, 0.5 * (ball.Lo + ball.Hi) })
+  {
+    int odd = 0, even = 0;
+    for (const glm::dvec3& d : directions)
+    {
+      const int parity = CrossingParity(points, triangles, c, d);
+      odd += parity == 1 ? 1 : 0;
+      even += parity == 0 ? 1 : 0;
+    }
+    if (even > 0 || odd < 2)
+    {
+      continue; // outside, or not proved inside
+    }
+    double r2 = std::numeric_limits<double>::infinity();
+    for (const glm::u32vec3& t : triangles)
+    {
+      const glm::dvec3 n = Nearest(c, points[t.x], points[t.y], points[t.z]) - c;
+      r2 = std::min(r2, glm::dot(n, n));
+    }
+    if (std::sqrt(r2) > ball.R)
+    {
+      ball.R = std::sqrt(r2);
+      ball.C = c;
+    }
+  }
+  return ball.R > 0.0 && std::isfinite(ball.R);
+}
+
+bool ShadowCulling::AllMeet(
+  const glm::dvec3* corners, int n, const Ball& b, const glm::dvec3& light, bool positional) const
+{
+  const double r = b.R - 4.0 * this->Margin;
+  if (!(r > 0.0))
+  {
+    return false;
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    const glm::dvec3& p = corners[k];
+    const glm::dvec3 d = positional ? light - p : light;
+    const double dd = glm::dot(d, d);
+    if (!(dd > 0.0))
+    {
+      return false;
+    }
+    double t = glm::dot(b.C - p, d) / dd;
+    t = positional ? std::min(1.0, std::max(0.0, t)) : std::max(0.0, t);
+    const glm::dvec3 miss = p + t * d - b.C;
+    if (!(glm::dot(miss, miss) <= r * r))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+uint32_t ShadowCulling::ClassifyBlocked(int32_t t, const glm::dvec3& light, bool positional) const
+{
+  if (this->Balls.empty() || t < 0 || t >= this->GetNumberOfTriangles() || !Finite(light))
+  {
+    return 0u;
+  }
+  const glm::dvec3* tri = &this->Corners[3 * size_t(t)];
+  if (!Finite(tri[0]) || !Finite(tri[1]) || !Finite(tri[2]))
+  {
+    return 0u;
+  }
+  const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
+    glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
+  const bool cells = longest > this->Extent / 64.0;
+  const glm::dvec3 e1 = (tri[1] - tri[0]) / 4.0, e2 = (tri[2] - tri[0]) / 4.0;
+  uint32_t mask = 0u;
+  for (const Ball& b : this->Balls)
+  {
+    if (positional)
+    {
+      // The light outside the mesh's box (so outside the mesh), far enough that the crossing
+      // lies before the rays' end.
+      const glm::dvec3 gap = glm::max(b.Lo - light, light - b.Hi);
+      const double clear = std::max({ gap.x, gap.y, gap.z });
+      if (!(clear > 2.0 * this->Margin + 1e-6 * (glm::length(light - b.C) + this->Extent)))
+      {
+        continue;
+      }
+    }
+    if (this->AllMeet(tri, 3, b, light, positional))
+    {
+      return AllCells;
+    }
+    for (int i = 0; cells && i < 4; ++i)
+    {
+      for (int j = 0; i + j < 4; ++j)
+      {
+        for (int upper = 0; upper < (i + j <= 2 ? 2 : 1); ++upper)
+        {
+          const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
+          const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
+          mask |=
+            this->AllMeet(cell, 3, b, light, positional) ? 1u << (16 * upper + 4 * i + j) : 0u;
+        }
+      }
+    }
+  }
+  return mask;
+}
+
+} // namespace vtkShadingCore
