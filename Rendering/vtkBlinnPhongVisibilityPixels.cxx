@@ -141,6 +141,13 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
             ++unshadowed; // in a cell of its triangle that no shadow reaches
             continue;
           }
+          if (ids && freeCells && hits[k].Mesh >= 0 &&
+            rays.DecidedShadows(
+              hits[k], origins[k], out + (row + column[k]) * stride, batch.Counts))
+          {
+            ++unshadowed; // culling decides every light there: no point, no ray
+            continue;
+          }
           if (hits[k].Mesh >= 0)
           {
             const size_t pix = row + column[k];

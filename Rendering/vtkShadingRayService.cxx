@@ -278,12 +278,6 @@ struct OcclusionTarget
   bool Proved = false; // shadow culling proved it blocked: not to be traced
 };
 
-// A light's visibility value from its ray's transmission (0: blocked; 1: unblocked).
-inline float ShadowValue(float blocked, float passed)
-{
-  return 1.0f - (1.0f - blocked) * (1.0f - passed);
-}
-
 // The occlusion rays of one shading point, in order: one towards each light that casts a shadow
 // and lights the point (n.l > 0), then the AO rays. `emit(org, dir, tfar, target)` gets each
 // finite ray (re-centred frame); non-finite rays are counted in `skipped` and not emitted (their
@@ -319,12 +313,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
     counts.Umbra += proved ? 1 : 0;
     emit(org, dir, tf, OcclusionTarget{ point, slot, blocked, proved });
   };
-  auto covers = [&](const uint32_t* masks, size_t li)
-  {
-    return masks &&
-      (masks[li] == ShadowCulling::AllCells ||
-        (sp.Cell >= 0 && sp.Cell < 32 && ShadowCulling::Covers(masks[li], sp.Cell)));
-  };
+  auto covers = [&](const uint32_t* masks, size_t li) { return CellCovered(masks, li, sp.Cell); };
   if (scene.Shadows)
   {
     for (size_t li = 0; li < scene.Lights.size(); ++li)

@@ -251,6 +251,15 @@ public:
   void CullAllShadows();
   void ReleaseShadowCulling();
   bool IsShadowFree(int32_t global) const;
+  /**
+   * At Fragment without AO, where shadow culling decides every light at the cell of `hit`
+   * (unblocked, or in an umbra): writes the point's shadow values into `out` and adds to
+   * `counts` bitwise what ComputeVisibility does for FragmentShadePoint(hit, eye, ...), without
+   * the point's error bound or any ray. Returns false, writing nothing, where it does not; the
+   * caller builds the point then.
+   */
+  bool DecidedShadows(
+    const PrimaryHit& hit, const glm::dvec3& eye, float* out, RayCounts& counts) const;
   /// IsShadowFree's table: per triangle, the mask of its shadow-free cells (null: none yet).
   const uint32_t* GetShadowFreeCells() const;
   int GetNumberOfShadowCullings() const; ///< PrepareShadowCulling calls that classified anew

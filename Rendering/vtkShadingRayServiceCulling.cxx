@@ -4,6 +4,8 @@
 #include "vtkShadingRayServiceInternals.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace vtkShadingCore
 {
@@ -150,6 +152,76 @@ bool RayService::IsShadowFree(int32_t global) const
   const Internals& in = *this->Internal;
   return global >= 0 && static_cast<size_t>(global) < in.ShadowFree.size() &&
     in.ShadowFree[global] == ShadowCulling::AllCells;
+}
+
+bool RayService::DecidedShadows(
+  const PrimaryHit& hit, const glm::dvec3& eye, float* out, RayCounts& counts) const
+{
+  const Internals& in = *this->Internal;
+  const ReferenceScene& sc = in.Data;
+  const size_t nl = sc.Lights.size();
+  if (!sc.Shadows || nl == 0 || (sc.AOSamples > 0 && sc.Terms.Ambient) || hit.Mesh < 0 ||
+    static_cast<size_t>(hit.Mesh) >= sc.Meshes.size())
+  {
+    return false;
+  }
+  const size_t global = static_cast<size_t>(in.TriFirst[hit.Mesh]) + hit.Triangle;
+  if (global >= in.ShadowFree.size() || in.Unblocked.size() != in.ShadowFree.size() * nl)
+  {
+    return false;
+  }
+  const int cell = ShadowCulling::Cell(hit.B);
+  const uint32_t* unblocked = in.Unblocked.data() + global * nl;
+  const uint32_t* umbra = in.Umbra.empty() ? nullptr : in.Umbra.data() + global * nl;
+  for (size_t li = 0; li < nl; ++li)
+  {
+    if (sc.Lights[li].ShadowAttenuation > 0.0 && !CellCovered(unblocked, li, cell) &&
+      !CellCovered(umbra, li, cell))
+    {
+      return false; // a ray to cast
+    }
+  }
+  glm::dvec3 p, n, fn;
+  in.FragmentPoint(hit, eye, p, n, fn);
+  const glm::dvec3 local = p - in.Center;
+  // EmitOcclusionRays's range check of the ray origins, in bounds: a classified triangle's
+  // corners are within Embree's range (1e18), so its points' error bounds and offsets are below
+  // 1e13; an origin within 1e17 of the centre stays in range.
+  if (!(std::max({ std::fabs(local.x), std::fabs(local.y), std::fabs(local.z) }) <= 1e17))
+  {
+    return false;
+  }
+  RayCounts c;
+  for (size_t li = 0; li < nl; ++li)
+  {
+    const BlinnPhongLight& light = sc.Lights[li];
+    out[li] = 1.0f;
+    glm::dvec3 l;
+    double atten, r;
+    if (!(light.ShadowAttenuation > 0.0) ||
+      !LightGeometry(light, p, sc.MinDistance, l, atten, &r) || !(glm::dot(n, l) > 0.0))
+    {
+      continue; // (EmitOcclusionRays's tests, in its order)
+    }
+    if (CellCovered(unblocked, li, cell))
+    {
+      ++c.Culled;
+      continue;
+    }
+    const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
+    const float tf =
+      tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+    if (!IsInEmbreeRange(l) || !IsValidRayExtent(tf))
+    {
+      ++c.Skipped;
+      continue;
+    }
+    ++c.Culled;
+    ++c.Umbra;
+    out[li] = ShadowValue(static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)), 0.0f);
+  }
+  counts += c;
+  return true;
 }
 
 const uint32_t* RayService::GetShadowFreeCells() const

@@ -21,6 +21,20 @@
 namespace vtkShadingCore
 {
 
+/// Whether a row of cull masks (Unblocked or Umbra, one per light) decides light li at `cell`.
+inline bool CellCovered(const uint32_t* masks, size_t li, int cell)
+{
+  return masks &&
+    (masks[li] == ShadowCulling::AllCells ||
+      (cell >= 0 && cell < 32 && ShadowCulling::Covers(masks[li], cell)));
+}
+
+/// A light's visibility value from its ray's transmission (0: blocked; 1: unblocked).
+inline float ShadowValue(float blocked, float passed)
+{
+  return 1.0f - (1.0f - blocked) * (1.0f - passed);
+}
+
 struct RayService::Internals
 {
   RTCDevice Device = nullptr;
@@ -57,6 +71,10 @@ struct RayService::Internals
   };
   std::vector<Facing> Facings;
   Facing FacingOf(int32_t global) const;
+  // A Fragment hit's position, shading normal (towards the eye) and face normal, as
+  // FragmentShadePoint computes them.
+  void FragmentPoint(const PrimaryHit& hit, const glm::dvec3& eye, glm::dvec3& p, glm::dvec3& n,
+    glm::dvec3& fn) const;
 
   void Report(const std::string& message) const
   {

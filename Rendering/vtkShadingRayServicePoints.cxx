@@ -105,23 +105,32 @@ ShadePoint RayService::VertexShadePoint(
   return sp;
 }
 
+void RayService::Internals::FragmentPoint(
+  const PrimaryHit& hit, const glm::dvec3& eye, glm::dvec3& p, glm::dvec3& n, glm::dvec3& fn) const
+{
+  const ReferenceMesh& m = this->Data.Meshes[hit.Mesh];
+  const glm::u32vec3 tri = m.Triangles[hit.Triangle];
+  const double* b = hit.B;
+  const int32_t global = this->TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
+  fn = this->Facings.empty() ? FaceNormal(m, tri) : this->Facings[global].N;
+  p = b[0] * m.Points[tri.x] + b[1] * m.Points[tri.y] + b[2] * m.Points[tri.z];
+  const glm::dvec3 ni = b[0] * m.Normals[tri.x] + b[1] * m.Normals[tri.y] + b[2] * m.Normals[tri.z];
+  n = TowardEye(SafeNormalize(ni, fn), fn, p, eye);
+}
+
 ShadePoint RayService::FragmentShadePoint(
   const PrimaryHit& hit, const glm::dvec3& eye, uint64_t key) const
 {
   const Internals& in = *this->Internal;
   const ReferenceMesh& m = in.Data.Meshes[hit.Mesh];
   const glm::u32vec3 tri = m.Triangles[hit.Triangle];
-  const double* b = hit.B;
   glm::dvec3 q[3];
   LocalCorners(m, tri, in.Center, q);
   const int32_t global = in.TriFirst[hit.Mesh] + static_cast<int32_t>(hit.Triangle);
-  const glm::dvec3 fn = in.Facings.empty() ? FaceNormal(m, tri) : in.Facings[global].N;
   ShadePoint sp;
   sp.Mesh = hit.Mesh;
-  sp.P = b[0] * m.Points[tri.x] + b[1] * m.Points[tri.y] + b[2] * m.Points[tri.z];
-  const glm::dvec3 ni = b[0] * m.Normals[tri.x] + b[1] * m.Normals[tri.y] + b[2] * m.Normals[tri.z];
-  sp.N = TowardEye(SafeNormalize(ni, fn), fn, sp.P, eye);
-  sp.Ng = fn;
+  in.FragmentPoint(hit, eye, sp.P, sp.N, sp.Ng);
+  const double* b = hit.B;
   sp.Error = InterpolationErrorBound(q, b);
   sp.Key = key;
   sp.Triangle = global;

@@ -259,6 +259,66 @@ TEST(ShadowCulling, CulledValuesEqualTracedValues)
   }
 }
 
+// DecidedShadows (the Fragment shortcut where culling decides every light) writes and counts
+// bitwise what ComputeVisibility does on the same point, and declines where a ray is needed.
+TEST(ShadowCulling, DecidedShadowsEqualComputedOnes)
+{
+  long long decided = 0, declined = 0;
+  for (const Case& c : Cases())
+  {
+    RayService rays;
+    ASSERT_TRUE(rays.SetScene(c.Scene));
+    rays.CullAllShadows();
+    const int stride = rays.GetVisibilityStride();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const dvec3 eye(0.4, -9.0, 6.0);
+    for (int32_t g = 0; g < rays.GetNumberOfTriangles(); ++g)
+    {
+      int32_t mesh = 0;
+      while (rays.GetEndTriangle(mesh) <= g)
+      {
+        ++mesh;
+      }
+      for (int k = 0; k < 8; ++k)
+      {
+        double a = u(rng), b = u(rng);
+        if (a + b > 1.0)
+        {
+          a = 1.0 - a;
+          b = 1.0 - b;
+        }
+        PrimaryHit hit;
+        hit.Mesh = mesh;
+        hit.Triangle = static_cast<uint32_t>(g - rays.GetFirstTriangle(mesh));
+        hit.B[0] = 1.0 - a - b;
+        hit.B[1] = a;
+        hit.B[2] = b;
+        std::vector<float> quick(stride, -1.0f), full(stride, -1.0f);
+        RayCounts qc, fc;
+        if (!rays.DecidedShadows(hit, eye, quick.data(), qc))
+        {
+          ++declined;
+          EXPECT_EQ(quick, std::vector<float>(stride, -1.0f)) << c.Name << ": nothing written";
+          continue;
+        }
+        ++decided;
+        const ShadePoint sp = rays.FragmentShadePoint(hit, eye, 0);
+        float* out = full.data();
+        rays.ComputeVisibility(&sp, &out, 1, fc);
+        EXPECT_EQ(quick, full) << c.Name << ", triangle " << g;
+        EXPECT_EQ(fc.Shadow, 0) << c.Name << ": decided, yet ComputeVisibility casts";
+        EXPECT_EQ(qc.Culled, fc.Culled) << c.Name;
+        EXPECT_EQ(qc.Umbra, fc.Umbra) << c.Name;
+        EXPECT_EQ(qc.Skipped, fc.Skipped) << c.Name;
+      }
+    }
+  }
+  std::printf("DecidedShadows: %lld points decided, %lld declined\n", decided, declined);
+  EXPECT_GT(decided, 1000);
+  EXPECT_GT(declined, 1000);
+}
+
 TEST(ShadowCulling, KeptUntilTheGeometryOrTheLightsMove)
 {
   ReferenceScene scene = Cases()[0].Scene;
