@@ -91,7 +91,8 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->MaximumCacheMemory << ")\n";
   os << indent << "MaximumVisibilityBufferSize: " << this->MaximumVisibilityBufferSize << "\n";
   os << indent << "RasterShadingPoints: " << this->RasterShadingPoints << " ("
-     << this->NumberOfRasterizedShadingPointsLastFrame << " last frame)\n";
+     << this->NumberOfRasterizedShadingPointsLastFrame << " last frame, "
+     << this->NumberOfHiddenBackFacesLastFrame << " hidden back faces not drawn)\n";
   os << indent << "ShadowCulling: " << this->ShadowCulling << " (" << this->NumberOfShadowCullings
      << " classifications, " << this->NumberOfCulledShadowRaysLastFrame
      << " rays culled last frame, " << this->NumberOfUmbraShadowRaysLastFrame
@@ -409,6 +410,7 @@ void vtkBlinnPhongPass::TraceVisibility(vtkRenderer* ren)
     in.Visibility.Trace(ren, in.Plan, lighting, options, this);
   this->NumberOfCachedShadingPointsLastFrame = c.CachedPoints;
   this->NumberOfRasterizedShadingPointsLastFrame = c.RasterPoints;
+  this->NumberOfHiddenBackFacesLastFrame = c.HiddenTriangles;
   this->NumberOfBVHBuilds += c.BVHBuilds;
   this->LastBVHBuildTime = c.BVHBuildTime;
   this->LastRayTime = c.RayTime;

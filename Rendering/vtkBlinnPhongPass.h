@@ -249,12 +249,16 @@ public:
    * bound and ray offsets are those of a traced hit. Translucent meshes' own pixel layers keep
    * their primary rays. Off, or when the GPU cannot draw the target, every layer is traced.
    * NumberOfRasterizedShadingPointsLastFrame counts the points the rasterizer found (they cast no
-   * primary ray).
+   * primary ray). That offscreen draw skips the back faces of closed meshes that are coherently
+   * oriented and star-shaped around a point inside them (a sphere, a box, a convex body), seen
+   * by a perspective camera from outside their box: no ray from the eye reaches them first, so
+   * the recorded triangles are the same (tested); NumberOfHiddenBackFacesLastFrame counts them.
    */
   vtkSetMacro(RasterShadingPoints, vtkTypeBool);
   vtkGetMacro(RasterShadingPoints, vtkTypeBool);
   vtkBooleanMacro(RasterShadingPoints, vtkTypeBool);
   vtkGetMacro(NumberOfRasterizedShadingPointsLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfHiddenBackFacesLastFrame, vtkIdType);
   ///@}
 
   ///@{
@@ -397,6 +401,7 @@ protected:
   vtkIdType NumberOfShadowCullings = 0;
   double LastShadowCullingTime = 0.0;
   vtkIdType NumberOfCulledShadowRaysLastFrame = 0;
+  vtkIdType NumberOfHiddenBackFacesLastFrame = 0;
   vtkIdType NumberOfUmbraShadowRaysLastFrame = 0;
 
 private:

@@ -2,6 +2,7 @@
 #include "vtkBlinnPhongPixelTriangles.h"
 
 #include "vtkShadingRayService.h"
+#include "vtkShadingTestHooks.h"
 
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -13,6 +14,7 @@
 #include "vtkType.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace
@@ -109,8 +111,9 @@ bool vtkBlinnPhongPixelTriangles::Upload(const vtkShadingCore::RayService& rays)
 bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
   const vtkShadingCore::RayService& rays, unsigned long long scene,
   const std::vector<int32_t>& meshes, const double worldToClip[16], int w, int h,
-  std::vector<uint32_t>& ids)
+  std::vector<uint32_t>& ids, const glm::dvec3* eye)
 {
+  this->Hidden = 0;
   if (!win || w <= 0 || h <= 0 || rays.GetNumberOfTriangles() <= 0)
   {
     return false;
@@ -193,12 +196,15 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
       program, this->Vertices, "vertexMC", 0, 4 * sizeof(float), VTK_FLOAT, 3, false);
     this->Array->AddAttributeArray(program, this->Vertices, "triangleId", 3 * sizeof(float),
       4 * sizeof(float), VTK_UNSIGNED_CHAR, 4, true);
-    for (const int32_t k : meshes)
+    if (!this->CullAndDraw(rays, meshes, eye))
     {
-      const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
-      if (end > first)
+      for (const int32_t k : meshes)
       {
-        glDrawArrays(GL_TRIANGLES, 3 * first, 3 * (end - first));
+        const int32_t first = rays.GetFirstTriangle(k), end = rays.GetEndTriangle(k);
+        if (end > first)
+        {
+          glDrawArrays(GL_TRIANGLES, 3 * first, 3 * (end - first));
+        }
       }
     }
     this->Array->Release();
@@ -220,6 +226,53 @@ bool vtkBlinnPhongPixelTriangles::Render(vtkOpenGLRenderWindow* win,
 }
 
 //------------------------------------------------------------------------------
+// With an eye and a mesh whose back faces hide: one glDrawElements over the triangles that may
+// be seen (the vertices' bound array, three per triangle). False (nothing drawn) otherwise.
+bool vtkBlinnPhongPixelTriangles::CullAndDraw(
+  const vtkShadingCore::RayService& rays, const std::vector<int32_t>& meshes, const glm::dvec3* eye)
+{
+  if (!eye || vtkShadingCore::TestHooks::DrawAllBackFaces() ||
+    std::none_of(
+      meshes.begin(), meshes.end(), [&](int32_t k) { return rays.BackFaceSide(k, *eye) != 0; }))
+  {
+    return false;
+  }
+  this->Drawn.clear();
+  for (const int32_t k : meshes)
+  {
+    const int side = rays.BackFaceSide(k, *eye);
+    for (int32_t g = rays.GetFirstTriangle(k); g < rays.GetEndTriangle(k); ++g)
+    {
+      if (rays.HiddenFromEye(g, *eye, side))
+      {
+        ++this->Hidden;
+        continue;
+      }
+      const uint32_t v = 3u * static_cast<uint32_t>(g);
+      this->Drawn.insert(this->Drawn.end(), { v, v + 1u, v + 2u });
+    }
+  }
+  if (!this->Indices)
+  {
+    this->Indices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->Indices->SetType(vtkOpenGLBufferObject::ElementArrayBuffer);
+  }
+  if (this->Drawn.empty())
+  {
+    return true; // every triangle hidden: nothing to draw
+  }
+  if (!this->Indices->Upload(this->Drawn, vtkOpenGLBufferObject::ElementArrayBuffer) ||
+    !this->Indices->Bind())
+  {
+    this->Hidden = 0;
+    return false;
+  }
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(this->Drawn.size()), GL_UNSIGNED_INT, nullptr);
+  this->Indices->Release();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkBlinnPhongPixelTriangles::ReleaseGraphicsResources(vtkWindow* w)
 {
   if (this->Target)
@@ -236,6 +289,11 @@ void vtkBlinnPhongPixelTriangles::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->Vertices->ReleaseGraphicsResources();
     this->Vertices = nullptr;
+  }
+  if (this->Indices)
+  {
+    this->Indices->ReleaseGraphicsResources();
+    this->Indices = nullptr;
   }
   this->Scene = 0;
   this->Size[0] = this->Size[1] = 0;

@@ -14,7 +14,10 @@
  *
  * The vertices (re-centred on the ray service's centre, as float, three per triangle, each with
  * its triangle's id as a flat RGBA8 attribute: llvmpipe's gl_PrimitiveID path is slower) are
- * uploaded once per ray-traced scene; a frame draws each requested mesh with one glDrawArrays.
+ * uploaded once per ray-traced scene; a frame draws each requested mesh with one glDrawArrays,
+ * or, where back faces hide (a closed, star-shaped mesh seen from outside its box by a
+ * perspective camera: RayService::BackFaceSide), all of them with one glDrawElements over the
+ * triangles that may be seen (llvmpipe pays for every small triangle it sets up).
  * GL state is kept as it was (vtkOpenGLState's scoped values, the framebuffer bindings pushed
  * and popped). Private to the pass (not installed).
  */
@@ -22,6 +25,8 @@
 #define vtkBlinnPhongPixelTriangles_h
 
 #include "vtkSmartPointer.h"
+
+#include <glm/glm.hpp>
 
 #include <cstdint>
 #include <vector>
@@ -53,15 +58,24 @@ public:
    */
   bool Render(vtkOpenGLRenderWindow* win, const vtkShadingCore::RayService& rays,
     unsigned long long scene, const std::vector<int32_t>& meshes, const double worldToClip[16],
-    int w, int h, std::vector<uint32_t>& ids);
+    int w, int h, std::vector<uint32_t>& ids, const glm::dvec3* eye = nullptr);
+
+  /// Triangles the last Render did not draw: back faces no ray from `eye` (a perspective
+  /// camera's position) can reach first (RayService::HiddenFromEye).
+  long long GetNumberOfHiddenTriangles() const { return this->Hidden; }
 
   void ReleaseGraphicsResources(vtkWindow* w);
 
 private:
   bool Upload(const vtkShadingCore::RayService& rays);
+  bool CullAndDraw(const vtkShadingCore::RayService& rays, const std::vector<int32_t>& meshes,
+    const glm::dvec3* eye);
 
   vtkSmartPointer<vtkOpenGLFramebufferObject> Target;
   vtkSmartPointer<vtkOpenGLBufferObject> Vertices;
+  vtkSmartPointer<vtkOpenGLBufferObject> Indices; // the drawn triangles' vertices, when culled
+  std::vector<uint32_t> Drawn;
+  long long Hidden = 0;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> Array;
   vtkOpenGLRenderWindow* Context = nullptr;
   unsigned long long Scene = 0; // the scene whose vertices are uploaded (0: none)

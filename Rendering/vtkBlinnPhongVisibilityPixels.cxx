@@ -58,7 +58,9 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
     this->UploadStamp = table->Stamp;
     return;
   }
-  const bool rasterized = raster && this->RasterLayer(ren, inv->GetData());
+  const bool rasterized =
+    raster && this->RasterLayer(ren, inv->GetData(), parallel ? nullptr : &eye);
+  counters.HiddenTriangles += rasterized ? this->Raster.GetNumberOfHiddenTriangles() : 0;
   inv->Invert();
   glm::dvec4 col[4];
   Columns(inv, col);
@@ -188,7 +190,8 @@ void vtkBlinnPhongVisibilityStage::KeepPixels(
 //------------------------------------------------------------------------------
 // The first pixel layer's triangles from the rasterizer (PixelIds): the drawn meshes of that
 // layer (all, or the opaque ones; never the occluders, which are not drawn here).
-bool vtkBlinnPhongVisibilityStage::RasterLayer(vtkRenderer* ren, const double worldToClip[16])
+bool vtkBlinnPhongVisibilityStage::RasterLayer(
+  vtkRenderer* ren, const double worldToClip[16], const glm::dvec3* eye)
 {
   std::vector<int32_t> meshes;
   for (size_t k = 0; k < this->Traced.size(); ++k)
@@ -200,7 +203,8 @@ bool vtkBlinnPhongVisibilityStage::RasterLayer(vtkRenderer* ren, const double wo
     }
   }
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->Rays->PrepareBackFaces();
   return !meshes.empty() &&
     this->Raster.Render(win, *this->Rays, this->SceneStamp, meshes, worldToClip, this->Viewport[2],
-      this->Viewport[3], this->PixelIds);
+      this->Viewport[3], this->PixelIds, eye);
 }

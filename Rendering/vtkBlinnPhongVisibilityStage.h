@@ -83,10 +83,11 @@ public:
   struct Counters
   {
     vtkShadingCore::RayCounts Rays;
-    long long CachedPoints = 0; ///< shading points whose values came from the cache
-    long long RasterPoints = 0; ///< Fragment shading points found by the rasterizer
-    int BVHBuilds = 0;          ///< 0 or 1
-    int ShadowCullings = 0;     ///< 0 or 1: the (triangle, light) pairs were classified anew
+    long long CachedPoints = 0;    ///< shading points whose values came from the cache
+    long long RasterPoints = 0;    ///< Fragment shading points found by the rasterizer
+    long long HiddenTriangles = 0; ///< back faces the rasterizer's id pass did not draw
+    int BVHBuilds = 0;             ///< 0 or 1
+    int ShadowCullings = 0;        ///< 0 or 1: the (triangle, light) pairs were classified anew
     double ShadowCullingTime = 0.0;
     double BVHBuildTime = 0.0;
     double RayTime = 0.0;
@@ -145,7 +146,7 @@ private:
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
   void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
   void KeepPixels(Table* table, std::vector<double>&& view, long long points);
-  bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16]);
+  bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16], const glm::dvec3* eye);
   void TraceTriangles(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void TraceVertices(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);
   void Put(const float* from, float* to);

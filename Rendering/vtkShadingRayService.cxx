@@ -158,6 +158,8 @@ bool RayService::SetScene(const ReferenceScene& scene)
   in.ReleaseScene();
   in.ForgetShadowCulling();
   std::vector<Internals::Facing>().swap(in.Facings);
+  std::vector<ShadowCulling::Ball>().swap(in.MeshBalls);
+  in.MeshBallsBuilt = false;
   in.Data = scene;
   in.TriMesh.clear();
   in.TriLocal.clear();

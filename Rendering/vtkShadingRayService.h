@@ -251,6 +251,20 @@ public:
   void CullAllShadows();
   void ReleaseShadowCulling();
   bool IsShadowFree(int32_t global) const;
+  ///@{
+  /**
+   * Back faces that no ray from an eye can reach first, which the rasterizer's triangle-id pass
+   * may skip. PrepareBackFaces() (not thread-safe; needs PrepareFacing()) finds, once per
+   * scene, the meshes that are closed, coherently oriented and star-shaped around a point
+   * inside them (ShadowCulling::Ball::Outward). BackFaceSide(mesh, eye): +1 or -1 (the
+   * orientation of its outward normals) for such a mesh and an `eye` outside its box, else 0.
+   * HiddenFromEye(global, eye, side): the triangle faces away from `eye` by more than 1e-3 of
+   * the distance (one seen nearly edge-on is kept: the rasterizer may round it either way).
+   */
+  void PrepareBackFaces();
+  int BackFaceSide(int32_t mesh, const glm::dvec3& eye) const;
+  bool HiddenFromEye(int32_t global, const glm::dvec3& eye, int side) const;
+  ///@}
   /**
    * At Fragment without AO, where shadow culling decides every light at the cell of `hit`
    * (unblocked, or in an umbra): writes the point's shadow values into `out` and adds to

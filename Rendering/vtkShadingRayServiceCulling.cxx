@@ -69,27 +69,76 @@ bool RayService::PrepareShadowCulling()
   return true;
 }
 
-// A ball inside each opaque closed mesh (ShadowCulling::InnerBall), in the culler's coordinates.
-std::vector<ShadowCulling::Ball> RayService::Internals::InnerBalls() const
+void RayService::Internals::BuildMeshBalls()
 {
-  std::vector<ShadowCulling::Ball> balls;
+  if (this->MeshBallsBuilt)
+  {
+    return;
+  }
+  this->MeshBalls.assign(this->Data.Meshes.size(), ShadowCulling::Ball());
   for (size_t k = 0; k < this->Data.Meshes.size(); ++k)
   {
     const ReferenceMesh& m = this->Data.Meshes[k];
-    if (k >= this->Opacity.size() || this->Opacity[k] < 1.0f)
-    {
-      continue; // a translucent mesh transmits: it proves no umbra
-    }
     std::vector<glm::dvec3> points(m.Points.size());
     std::transform(m.Points.begin(), m.Points.end(), points.begin(),
       [this](const glm::dvec3& p) { return glm::dvec3(this->EmbreeVertex(p)); });
-    ShadowCulling::Ball ball;
-    if (ShadowCulling::InnerBall(points, m.Triangles, ball))
+    if (!ShadowCulling::InnerBall(points, m.Triangles, this->MeshBalls[k]))
     {
-      balls.push_back(ball);
+      this->MeshBalls[k] = ShadowCulling::Ball();
+    }
+  }
+  this->MeshBallsBuilt = true;
+}
+
+// The balls of the opaque meshes (a translucent mesh transmits: it proves no umbra).
+std::vector<ShadowCulling::Ball> RayService::Internals::InnerBalls()
+{
+  this->BuildMeshBalls();
+  std::vector<ShadowCulling::Ball> balls;
+  for (size_t k = 0; k < this->MeshBalls.size(); ++k)
+  {
+    if (this->MeshBalls[k].R > 0.0 && k < this->Opacity.size() && this->Opacity[k] >= 1.0f)
+    {
+      balls.push_back(this->MeshBalls[k]);
     }
   }
   return balls;
+}
+
+void RayService::PrepareBackFaces()
+{
+  if (this->Internal->Scene)
+  {
+    this->Internal->BuildMeshBalls();
+  }
+}
+
+int RayService::BackFaceSide(int32_t mesh, const glm::dvec3& eye) const
+{
+  const Internals& in = *this->Internal;
+  if (mesh < 0 || static_cast<size_t>(mesh) >= in.MeshBalls.size() ||
+    in.MeshBalls[mesh].Outward == 0 || in.Facings.size() != in.TriMesh.size())
+  {
+    return 0;
+  }
+  // The eye outside the mesh's box (so outside the mesh), by more than rounding.
+  const ShadowCulling::Ball& b = in.MeshBalls[mesh];
+  const glm::dvec3 e = eye - in.Center;
+  const glm::dvec3 gap = glm::max(b.Lo - e, e - b.Hi);
+  const double clear = std::max({ gap.x, gap.y, gap.z });
+  return clear > 1e-6 * glm::length(b.Hi - b.Lo) && std::isfinite(clear) ? b.Outward : 0;
+}
+
+bool RayService::HiddenFromEye(int32_t global, const glm::dvec3& eye, int side) const
+{
+  const Internals& in = *this->Internal;
+  if (side == 0 || global < 0 || static_cast<size_t>(global) >= in.Facings.size())
+  {
+    return false;
+  }
+  const Internals::Facing& f = in.Facings[global];
+  const glm::dvec3 d = eye - f.P;
+  return side * glm::dot(f.N, d) < -1e-3 * glm::length(d);
 }
 
 void RayService::CullShadows(int32_t begin, int32_t end) const

@@ -105,7 +105,12 @@ struct RayService::Internals
   void Recentre(const ReferenceScene& scene);
   void AddMesh(const ReferenceMesh& m, int32_t meshIndex);
   std::vector<double> ShadowCullingKey() const;
-  std::vector<ShadowCulling::Ball> InnerBalls() const;
+  // Per mesh, ShadowCulling::InnerBall's ball (R = 0: none), in the culler's coordinates; found
+  // once per scene (MeshBallsBuilt).
+  std::vector<ShadowCulling::Ball> MeshBalls;
+  bool MeshBallsBuilt = false;
+  void BuildMeshBalls();
+  std::vector<ShadowCulling::Ball> InnerBalls();
   // A point as Embree holds it: re-centred, in float; NaN out of Embree's range (kEmbreeLargest:
   // Embree skips the triangles that use it, as it skips the non-finite ones).
   glm::vec3 EmbreeVertex(const glm::dvec3& p) const

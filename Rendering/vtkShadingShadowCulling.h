@@ -102,6 +102,12 @@ public:
     glm::dvec3 C{ 0.0 };
     double R = 0.0;
     glm::dvec3 Lo{ 0.0 }, Hi{ 0.0 }; // the mesh's box
+    /// +1 (or -1): the mesh is coherently oriented and star-shaped around C, every triangle's
+    /// normal (by its corner order) facing away from C (or towards it); 0: not known to be.
+    /// Then every point a ray from outside the box reaches first lies on a triangle facing
+    /// the ray's origin: along any ray from C the surface is crossed outwards only, so the
+    /// winding number is never negative, and a first crossing from outside (winding 0) enters.
+    int Outward = 0;
   };
   static bool InnerBall(
     const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball);

@@ -122,7 +122,8 @@ bool ShadowCulling::InnerBall(
   {
     same[order[k]] = k > 0 && key(order[k]) == key(order[k - 1]) ? same[order[k - 1]] : order[k];
   }
-  std::vector<uint64_t> edges;
+  // Each edge once per use, with the direction its triangle runs along it.
+  std::vector<std::pair<uint64_t, bool>> edges;
   edges.reserve(3 * triangles.size());
   ball.Lo = glm::dvec3(std::numeric_limits<double>::infinity());
   ball.Hi = -ball.Lo;
@@ -145,17 +146,19 @@ bool ShadowCulling::InnerBall(
       {
         return false; // a collapsed edge
       }
-      edges.push_back((uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+      edges.push_back({ (uint64_t(std::min(a, b)) << 32) | std::max(a, b), a < b });
     }
   }
   std::sort(edges.begin(), edges.end());
+  bool coherent = true; // the two triangles of every edge run along it in opposite directions
   for (size_t k = 0; k < edges.size(); k += 2)
   {
-    if (k + 1 >= edges.size() || edges[k] != edges[k + 1] ||
-      (k + 2 < edges.size() && edges[k + 2] == edges[k]))
+    if (k + 1 >= edges.size() || edges[k].first != edges[k + 1].first ||
+      (k + 2 < edges.size() && edges[k + 2].first == edges[k].first))
     {
       return false; // an edge on one triangle, or on more than two: not closed
     }
+    coherent = coherent && edges[k].second != edges[k + 1].second;
   }
   // The centre: the corners' mean or the box's centre, whichever is deeper inside. Inside means
   // an odd number of crossings along at least two of three rays and no ray with an even number
@@ -194,7 +197,33 @@ bool ShadowCulling::InnerBall(
       ball.C = c;
     }
   }
-  return ball.R > 0.0 && std::isfinite(ball.R);
+  if (!(ball.R > 0.0) || !std::isfinite(ball.R))
+  {
+    return false;
+  }
+  // Star-shaped around C: every triangle's plane leaves C strictly on one side, the same for all
+  // (by their corner order) on a coherently oriented surface.
+  ball.Outward = 0;
+  size_t away = 0, towards = 0;
+  for (const glm::u32vec3& t : triangles)
+  {
+    const glm::dvec3 e1 = points[t.y] - points[t.x], e2 = points[t.z] - points[t.x];
+    const glm::dvec3 n = glm::cross(e1, e2);
+    const double len = glm::length(n);
+    const double h = len > 0.0 ? glm::dot(n, points[t.x] - ball.C) / len : 0.0;
+    // (A sliver, sin below 1e-5, might change orientation with rounding: not trusted.)
+    if (!(std::fabs(h) > 1e-6 * ball.R) || !(len > 1e-5 * glm::length(e1) * glm::length(e2)))
+    {
+      away = towards = 1; // C (nearly) in its plane, or a sliver: not known star-shaped
+      break;
+    }
+    ++(h > 0.0 ? away : towards);
+  }
+  if (coherent && (away == 0) != (towards == 0))
+  {
+    ball.Outward = away > 0 ? 1 : -1;
+  }
+  return true;
 }
 
 bool ShadowCulling::AllMeet(

@@ -71,6 +71,14 @@ private:
   unsigned Bit;
 };
 
+/// While true, the rasterizer's triangle-id pass draws every triangle (no hidden back faces
+/// skipped): the reference its skipping is tested against.
+inline std::atomic<bool>& DrawAllBackFaces()
+{
+  static std::atomic<bool> all{ false };
+  return all;
+}
+
 /// Embree devices alive now (created by the ray service, not yet released).
 inline std::atomic<long long>& LiveEmbreeDevices()
 {

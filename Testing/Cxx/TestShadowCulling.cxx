@@ -482,6 +482,42 @@ TEST(ShadowCulling, CellsOfALargeTrianglePartlyInShadow)
   EXPECT_EQ(c.Classify(1, light, true, 0.0), ShadowCulling::AllCells);
 }
 
+namespace
+{
+// A U (unit squares: a bar of three, an arm of one on each end) extruded over z in [0, 1],
+// closed, its triangles outward.
+ReferenceMesh UPrism()
+{
+  const double xy[12][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 }, { 3, 1 }, { 3, 2 }, { 2, 2 },
+    { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 }, { 0, 1 } }; // counter-clockwise
+  const unsigned quads[5][4] = { { 0, 1, 8, 11 }, { 1, 2, 7, 8 }, { 2, 3, 4, 7 }, { 11, 8, 9, 10 },
+    { 7, 4, 5, 6 } };
+  ReferenceMesh m;
+  for (int z = 0; z < 2; ++z)
+  {
+    for (const auto& p : xy)
+    {
+      m.Points.push_back(dvec3(p[0], p[1], z));
+      m.Normals.push_back(dvec3(0.0));
+    }
+  }
+  for (const auto& q : quads)
+  {
+    m.Triangles.push_back({ q[0], q[2], q[1] }); // bottom (z = 0), facing -z
+    m.Triangles.push_back({ q[0], q[3], q[2] });
+    m.Triangles.push_back({ 12 + q[0], 12 + q[1], 12 + q[2] }); // top, facing +z
+    m.Triangles.push_back({ 12 + q[0], 12 + q[2], 12 + q[3] });
+  }
+  for (unsigned i = 0; i < 12; ++i)
+  {
+    const unsigned j = (i + 1) % 12; // the wall under edge i -> j, facing outwards
+    m.Triangles.push_back({ i, j, 12 + j });
+    m.Triangles.push_back({ i, 12 + j, 12 + i });
+  }
+  return m;
+}
+}
+
 // The ball an umbra is proved with: only inside a closed mesh (coincident corners merged),
 // never for an open, non-manifold or non-finite one, or one whose centre lies outside it.
 TEST(ShadowCulling, InnerBallOnlyInsideClosedMeshes)
@@ -500,10 +536,29 @@ TEST(ShadowCulling, InnerBallOnlyInsideClosedMeshes)
     const dvec3 n = glm::normalize(glm::cross(sphere.Points[t.y] - a, sphere.Points[t.z] - a));
     EXPECT_GE(std::fabs(glm::dot(n, b.C - a)), b.R * (1.0 - 1e-12));
   }
+  EXPECT_EQ(b.Outward, 1); // star-shaped, outward triangles
   const ReferenceMesh box = vtkShadingCoreTest::Box(dvec3(-0.5, -0.4, 0.6), dvec3(0.6, 0.5, 1.4));
   ASSERT_TRUE(ball(box, b));
   EXPECT_LE(b.R, 0.4 + 1e-12); // half the smallest side
   EXPECT_GT(b.R, 0.3);
+  EXPECT_EQ(b.Outward, 1);
+  // Orientation: all inward is -1; one triangle turned, or a dent past the centre, is 0 (the
+  // ball is still found: it needs neither).
+  ReferenceMesh inverted = sphere;
+  for (glm::u32vec3& t : inverted.Triangles)
+  {
+    std::swap(t.y, t.z);
+  }
+  ASSERT_TRUE(ball(inverted, b));
+  EXPECT_EQ(b.Outward, -1);
+  ReferenceMesh turned = sphere;
+  std::swap(turned.Triangles[40].y, turned.Triangles[40].z);
+  ASSERT_TRUE(ball(turned, b));
+  EXPECT_EQ(b.Outward, 0);
+  // A U-shaped prism (closed, outward, its centre inside the bar): the arms' inner walls face
+  // the centre, so it is not star-shaped around it.
+  ASSERT_TRUE(ball(UPrism(), b));
+  EXPECT_EQ(b.Outward, 0);
   // A seam split as a normals filter splits it (the same corner twice) is still closed.
   ReferenceMesh split = sphere;
   const unsigned first = static_cast<unsigned>(split.Points.size());

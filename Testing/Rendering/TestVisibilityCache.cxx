@@ -4,6 +4,7 @@
 // the fallback when the visibility buffer exceeds the buffer-texture limit, and Fragment shading
 // points from the rasterizer.
 #include "vtkBlinnPhongPassTestScene.h"
+#include "vtkShadingTestHooks.h"
 #include "vtkShadingTestUtilities.h"
 
 #include "vtkSphereSource.h"
@@ -410,4 +411,50 @@ TEST(VisibilityCache, VertexOrbitEqualsFreshRenders)
   // A full turn used both sides of the vertices that turn: some rays, and fewer than a fresh
   // frame's each time.
   EXPECT_GT(rays, 0);
+}
+
+// The triangle-id pass skips the hidden back faces of the sphere (closed, coherently oriented,
+// star-shaped) seen from outside, and the image equals the one drawn with every triangle, pixel
+// for pixel. From inside the sphere, or with a parallel camera, nothing is skipped.
+TEST(VisibilityCache, HiddenBackFacesSkippedWithoutChange)
+{
+  const int size = 120;
+  struct View
+  {
+    const char* Name;
+    glm::dvec3 Eye;
+    bool Parallel;
+    bool Skips;
+  };
+  // The sphere: centre (0, 0, 0.8), radius 0.6.
+  const View views[] = { { "outside", glm::dvec3(3.5, -4.5, 4.0), false, true },
+    { "inside the sphere", glm::dvec3(0.1, -0.1, 0.9), false, false },
+    { "parallel", glm::dvec3(3.5, -4.5, 4.0), true, false } };
+  for (const View& v : views)
+  {
+    Image img[2];
+    long long hidden[2] = { 0, 0 };
+    for (int all = 0; all < 2; ++all)
+    {
+      vtkShadingCore::TestHooks::DrawAllBackFaces() = all == 1;
+      CacheScene c(Params(), size);
+      c.S.Pass->SetFrequencyToFragment();
+      c.S.LookAt(v.Eye, glm::dvec3(0.0, 0.0, 0.8), v.Parallel);
+      img[all] = c.S.Render();
+      hidden[all] = c.S.Pass->GetNumberOfHiddenBackFacesLastFrame();
+      EXPECT_GT(c.S.Pass->GetNumberOfRasterizedShadingPointsLastFrame(), size * size / 8);
+    }
+    vtkShadingCore::TestHooks::DrawAllBackFaces() = false;
+    std::printf("%s: %lld back faces not drawn\n", v.Name, hidden[0]);
+    EXPECT_EQ(hidden[1], 0) << v.Name;
+    if (v.Skips)
+    {
+      EXPECT_GT(hidden[0], 0) << v.Name;
+    }
+    else
+    {
+      EXPECT_EQ(hidden[0], 0) << v.Name;
+    }
+    EXPECT_EQ(img[0].RGBA, img[1].RGBA) << v.Name;
+  }
 }
