@@ -304,8 +304,7 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
   auto send = [&](const glm::dvec3& org, const glm::dvec3& dir, double tfar, int slot,
                 float blocked, bool proved)
   {
-    const float tf =
-      tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+    const float tf = RayExtent(tfar);
     if (!IsInEmbreeRange(org) || !IsInEmbreeRange(dir) || !IsValidRayExtent(tf))
     {
       ++counts.Skipped;
@@ -322,9 +321,8 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
     {
       const BlinnPhongLight& light = scene.Lights[li];
       glm::dvec3 l;
-      double atten, r;
-      if (!(light.ShadowAttenuation > 0.0) ||
-        !LightGeometry(light, sp.P, scene.MinDistance, l, atten, &r) || !(glm::dot(sp.N, l) > 0.0))
+      double tfar;
+      if (!NeedsShadowRay(light, sp.P, sp.N, scene.MinDistance, l, tfar))
       {
         continue; // casts no shadow, or adds nothing here: no ray needed
       }
@@ -333,11 +331,9 @@ void EmitOcclusionRays(const ReferenceScene& scene, double aoDistance, const glm
         ++counts.Culled; // nothing can block it: visible
         continue;
       }
-      // Up to (just short of) a positional light; to infinity towards a directional one. In an
-      // umbra the ray is built (it may be out of range, hence skipped) but not traced.
-      const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
+      // In an umbra the ray is built (it may be out of range, hence skipped) but not traced.
       send(OffsetRayOrigin(pLocal, error, sp.Ng, l), l, tfar, static_cast<int>(li),
-        static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)), covers(umbra, li));
+        BlockedFactor(light), covers(umbra, li));
     }
   }
   if (scene.AOSamples > 0 && scene.Terms.Ambient)

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace vtkShadingCore
 {
@@ -246,9 +245,8 @@ bool RayService::DecidedShadows(
     const BlinnPhongLight& light = sc.Lights[li];
     out[li] = 1.0f;
     glm::dvec3 l;
-    double atten, r;
-    if (!(light.ShadowAttenuation > 0.0) ||
-      !LightGeometry(light, p, sc.MinDistance, l, atten, &r) || !(glm::dot(n, l) > 0.0))
+    double tfar;
+    if (!NeedsShadowRay(light, p, n, sc.MinDistance, l, tfar))
     {
       continue; // (EmitOcclusionRays's tests, in its order)
     }
@@ -257,17 +255,14 @@ bool RayService::DecidedShadows(
       ++c.Culled;
       continue;
     }
-    const double tfar = light.Positional ? r * (1.0 - 1e-7) : r;
-    const float tf =
-      tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
-    if (!IsInEmbreeRange(l) || !IsValidRayExtent(tf))
+    if (!IsInEmbreeRange(l) || !IsValidRayExtent(RayExtent(tfar)))
     {
       ++c.Skipped;
       continue;
     }
     ++c.Culled;
     ++c.Umbra;
-    out[li] = ShadowValue(static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation)), 0.0f);
+    out[li] = ShadowValue(BlockedFactor(light), 0.0f);
   }
   counts += c;
   return true;

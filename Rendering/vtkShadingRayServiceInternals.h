@@ -14,6 +14,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -33,6 +34,34 @@ inline bool CellCovered(const uint32_t* masks, size_t li, int cell)
 inline float ShadowValue(float blocked, float passed)
 {
   return 1.0f - (1.0f - blocked) * (1.0f - passed);
+}
+
+/// A light's factor where its shadow ray is blocked: 1 - ShadowAttenuation.
+inline float BlockedFactor(const BlinnPhongLight& light)
+{
+  return static_cast<float>(1.0 - std::min(1.0, light.ShadowAttenuation));
+}
+
+/// Whether a point (p, shading normal n) needs a shadow ray towards `light`: it casts shadows,
+/// reaches p and lights it (n.l > 0). Then `l` is the ray's unit direction and `tfar` its extent
+/// (just short of a positional light; to infinity towards a directional one).
+inline bool NeedsShadowRay(const BlinnPhongLight& light, const glm::dvec3& p, const glm::dvec3& n,
+  double minDistance, glm::dvec3& l, double& tfar)
+{
+  double atten, r;
+  if (!(light.ShadowAttenuation > 0.0) || !LightGeometry(light, p, minDistance, l, atten, &r) ||
+    !(glm::dot(n, l) > 0.0))
+  {
+    return false;
+  }
+  tfar = light.Positional ? r * (1.0 - 1e-7) : r;
+  return true;
+}
+
+/// A ray extent as Embree takes it (float; +infinity beyond float's range).
+inline float RayExtent(double tfar)
+{
+  return tfar < 3.0e38 ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
 }
 
 struct RayService::Internals

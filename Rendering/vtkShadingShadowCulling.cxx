@@ -366,23 +366,15 @@ uint32_t ShadowCulling::Classify(
     return 0u;
   }
   // Each cell of the 4 x 4 grid (its volume lies inside the triangle's).
-  const glm::dvec3 e1 = (tri[1] - tri[0]) / 4.0, e2 = (tri[2] - tri[0]) / 4.0;
   uint32_t mask = 0u;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; i + j < 4; ++j)
+  ForEachCell(tri,
+    [&](int bit, const glm::dvec3 cell[3])
     {
-      for (int upper = 0; upper < (i + j <= 2 ? 2 : 1); ++upper)
-      {
-        const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
-        const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
-        Volume cv;
-        const bool clear =
-          this->MakeVolume(cell, light, positional, reach, cv) && !this->MayBeBlocked(t, cv);
-        mask |= clear ? 1u << (16 * upper + 4 * i + j) : 0u;
-      }
-    }
-  }
+      Volume cv;
+      const bool clear =
+        this->MakeVolume(cell, light, positional, reach, cv) && !this->MayBeBlocked(t, cv);
+      mask |= clear ? 1u << bit : 0u;
+    });
   return mask;
 }
 

@@ -127,6 +127,25 @@ private:
     int32_t Count = 0; // leaf: its triangles (> 0); inner: 0
   };
   struct Volume;
+  /// f(bit, corners) for each cell of `tri`'s 4 x 4 grid: its bit (Cell's numbering) and its
+  /// three corners.
+  template <typename F>
+  static void ForEachCell(const glm::dvec3 tri[3], F&& f)
+  {
+    const glm::dvec3 e1 = (tri[1] - tri[0]) / 4.0, e2 = (tri[2] - tri[0]) / 4.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; i + j < 4; ++j)
+      {
+        for (int upper = 0; upper < (i + j <= 2 ? 2 : 1); ++upper)
+        {
+          const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
+          const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
+          f(16 * upper + 4 * i + j, cell);
+        }
+      }
+    }
+  }
   int32_t BuildNode(int32_t begin, int32_t end, int depth);
   bool MakeVolume(const glm::dvec3 tri[3], const glm::dvec3& light, bool positional, double reach,
     Volume& v) const;

@@ -268,7 +268,6 @@ uint32_t ShadowCulling::ClassifyBlocked(int32_t t, const glm::dvec3& light, bool
   const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
     glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
   const bool cells = longest > this->Extent / 64.0;
-  const glm::dvec3 e1 = (tri[1] - tri[0]) / 4.0, e2 = (tri[2] - tri[0]) / 4.0;
   uint32_t mask = 0u;
   for (const Ball& b : this->Balls)
   {
@@ -287,18 +286,11 @@ uint32_t ShadowCulling::ClassifyBlocked(int32_t t, const glm::dvec3& light, bool
     {
       return AllCells;
     }
-    for (int i = 0; cells && i < 4; ++i)
+    if (cells)
     {
-      for (int j = 0; i + j < 4; ++j)
-      {
-        for (int upper = 0; upper < (i + j <= 2 ? 2 : 1); ++upper)
-        {
-          const glm::dvec3 o = tri[0] + double(i) * e1 + double(j) * e2;
-          const glm::dvec3 cell[3] = { upper ? o + e1 : o, upper ? o + e1 + e2 : o + e1, o + e2 };
-          mask |=
-            this->AllMeet(cell, 3, b, light, positional) ? 1u << (16 * upper + 4 * i + j) : 0u;
-        }
-      }
+      ForEachCell(tri,
+        [&](int bit, const glm::dvec3 cell[3])
+        { mask |= this->AllMeet(cell, 3, b, light, positional) ? 1u << bit : 0u; });
     }
   }
   return mask;
