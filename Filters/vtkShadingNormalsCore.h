@@ -140,21 +140,24 @@ inline Corner ScaledCorner(const Vec3<float>& v, float lv, float w)
 }
 
 /// atan(t) for t in [0, 1]: odd minimax polynomial of degree 17 (|error| <= 1.2e-7 in exact
-/// arithmetic, about 2 float ulps as evaluated).
+/// arithmetic). As evaluated, measured against atan in double over 2e7 points (uniform on
+/// [0, 1] and log-uniform down to 1e-12): at most 1.7e-7 rad and 2.2e-7 relative, under 2
+/// float ulps (Horner's scheme gave 1.2e-7 and 1.6e-7).
+///
+/// Estrin's scheme in u = t^2 (4 multiply-add levels instead of Horner's 8: the angle weights'
+/// latency). u is floored at 1e-8 so that no power of it is denormal (and slow): below that the
+/// higher terms are under half a float ulp of the constant term, so p rounds to the same float.
 VTKSHADING_HOT float AtanUnit(float t)
 {
-  // Horner's scheme: Estrin's would form t^16, which is denormal (and slow) for small t.
-  const float u = t * t;
-  float p = 2.903796104e-03f;
-  p = p * u - 1.628403701e-02f;
-  p = p * u + 4.304115585e-02f;
-  p = p * u - 7.533840671e-02f;
-  p = p * u + 1.065476354e-01f;
-  p = p * u - 1.420715916e-01f;
-  p = p * u + 1.999305809e-01f;
-  p = p * u - 3.333309424e-01f;
-  p = p * u + 9.999999864e-01f;
-  return t * p;
+  const float u = std::max(t * t, 1e-8f);
+  const float u2 = u * u, u4 = u2 * u2;
+  const float q01 = 9.999999864e-01f - 3.333309424e-01f * u;
+  const float q23 = 1.999305809e-01f - 1.420715916e-01f * u;
+  const float q45 = 1.065476354e-01f - 7.533840671e-02f * u;
+  const float q67 = 4.304115585e-02f - 1.628403701e-02f * u;
+  const float r03 = q01 + q23 * u2;
+  const float r47 = q45 + q67 * u2;
+  return t * (r03 + (r47 + 2.903796104e-03f * u4) * u4);
 }
 
 /// atan2(y, x) for y >= 0 (an angle in [0, pi]); (0, 0) gives 0.
@@ -520,17 +523,18 @@ VTKSHADING_HOT __m128 WithL1(__m128 v)
 /// AtanUnit on four lanes (same operations).
 VTKSHADING_HOT __m128 AtanUnit(__m128 t)
 {
-  const __m128 u = _mm_mul_ps(t, t);
-  __m128 p = _mm_set1_ps(2.903796104e-03f);
-  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.628403701e-02f));
-  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(4.304115585e-02f));
-  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(7.533840671e-02f));
-  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.065476354e-01f));
-  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.420715916e-01f));
-  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(1.999305809e-01f));
-  p = _mm_sub_ps(_mm_mul_ps(p, u), _mm_set1_ps(3.333309424e-01f));
-  p = _mm_add_ps(_mm_mul_ps(p, u), _mm_set1_ps(9.999999864e-01f));
-  return _mm_mul_ps(t, p);
+  const __m128 u = _mm_max_ps(_mm_mul_ps(t, t), _mm_set1_ps(1e-8f));
+  const __m128 u2 = _mm_mul_ps(u, u), u4 = _mm_mul_ps(u2, u2);
+  auto lin = [&](float a, float b)
+  { return _mm_sub_ps(_mm_set1_ps(a), _mm_mul_ps(_mm_set1_ps(b), u)); };
+  const __m128 q01 = lin(9.999999864e-01f, 3.333309424e-01f);
+  const __m128 q23 = lin(1.999305809e-01f, 1.420715916e-01f);
+  const __m128 q45 = lin(1.065476354e-01f, 7.533840671e-02f);
+  const __m128 q67 = lin(4.304115585e-02f, 1.628403701e-02f);
+  const __m128 r03 = _mm_add_ps(q01, _mm_mul_ps(q23, u2));
+  const __m128 r47 = _mm_add_ps(q45, _mm_mul_ps(q67, u2));
+  const __m128 hi = _mm_add_ps(r47, _mm_mul_ps(_mm_set1_ps(2.903796104e-03f), u4));
+  return _mm_mul_ps(t, _mm_add_ps(r03, _mm_mul_ps(hi, u4)));
 }
 VTKSHADING_HOT __m128 Select(__m128 mask, __m128 a, __m128 b)
 {

@@ -57,6 +57,16 @@ TEST(NormalsCore, AtanPolynomialMatchesLibm)
     }
   }
   EXPECT_LT(worst, 4e-7); // under 2 float ulps of pi
+  // Relative accuracy down to tiny angles (needle corners), where the polynomial's argument is
+  // floored against denormals.
+  double worstRelative = 0.0;
+  for (double t = 1.0; t > 1e-30; t *= 0.37)
+  {
+    const float ft = static_cast<float>(t);
+    const double ref = std::atan(static_cast<double>(ft));
+    worstRelative = std::max(worstRelative, std::fabs(AtanUnit(ft) - ref) / ref);
+  }
+  EXPECT_LT(worstRelative, 3e-7);
   EXPECT_EQ(Atan2NonNegative(0.0f, 0.0f), 0.0f);
   EXPECT_NEAR(Atan2NonNegative(1.0f, 0.0f), 1.5707963, 2e-7);
   EXPECT_NEAR(Atan2NonNegative(0.0f, -1.0f), 3.1415927, 3e-7);
