@@ -637,6 +637,107 @@ VTKSHADING_HOT bool TriangleCorners(__m128 p0, __m128 p1, __m128 p2, float scale
 }
 
 /**
+ * TriangleCorners for up to four triangles at once, one per lane (structure of arrays): lane by
+ * lane the same operations, so the same bits (a unit test checks it), with the dot products,
+ * square roots, divisions and arctangents shared by four triangles. p[i][k] is corner k of
+ * triangle i < n (lane 3 ignored). A
+ * lane the float path cannot resolve (a sliver, an extreme edge ratio, a degenerate face) goes
+ * through TriangleCorners, which takes the double-precision path. emit(i, c) gets each
+ * triangle's three updates c, or nullptr for a degenerate face (the caller adds them where they
+ * belong, without a round trip through memory).
+ */
+template <NormalWeighting W, typename Emit>
+VTKSHADING_HOT void TriangleCorners4(const __m128 p[][3], int n, float scale, Emit&& emit)
+{
+  __m128 x[3], y[3], z[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    __m128 r0 = p[0][k], r1 = p[n > 1 ? 1 : 0][k], r2 = p[n > 2 ? 2 : 0][k],
+           r3 = p[n > 3 ? 3 : 0][k];
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    x[k] = r0;
+    y[k] = r1;
+    z[k] = r2;
+  }
+  // Dot() and L1()'s summation order, lane by lane.
+  auto dot = [](__m128 ux, __m128 uy, __m128 uz, __m128 vx, __m128 vy, __m128 vz)
+  { return _mm_add_ps(_mm_add_ps(_mm_mul_ps(ux, vx), _mm_mul_ps(uy, vy)), _mm_mul_ps(uz, vz)); };
+  const __m128 ax = _mm_sub_ps(x[1], x[0]), ay = _mm_sub_ps(y[1], y[0]),
+               az = _mm_sub_ps(z[1], z[0]);
+  const __m128 bx = _mm_sub_ps(x[2], x[0]), by = _mm_sub_ps(y[2], y[0]),
+               bz = _mm_sub_ps(z[2], z[0]);
+  __m128 cx = _mm_sub_ps(_mm_mul_ps(ay, bz), _mm_mul_ps(az, by));
+  __m128 cy = _mm_sub_ps(_mm_mul_ps(az, bx), _mm_mul_ps(ax, bz));
+  __m128 cz = _mm_sub_ps(_mm_mul_ps(ax, by), _mm_mul_ps(ay, bx));
+  const __m128 cc = dot(cx, cy, cz, cx, cy, cz);
+  const __m128 aa = dot(ax, ay, az, ax, ay, az), bb = dot(bx, by, bz, bx, by, bz);
+  const __m128 thr = _mm_set1_ps(static_cast<float>(kIllConditioned * kIllConditioned));
+  // The float path's test: cc > thr aa bb and finite (and, for Max, a finite positive 1/(aa bb
+  // ee)).
+  __m128 good = _mm_and_ps(
+    _mm_cmpgt_ps(cc, _mm_mul_ps(_mm_mul_ps(thr, aa), bb)), _mm_cmple_ps(cc, _mm_set1_ps(FLT_MAX)));
+  const __m128 ex = _mm_sub_ps(x[2], x[1]), ey = _mm_sub_ps(y[2], y[1]),
+               ez = _mm_sub_ps(z[2], z[1]);
+  __m128 w[3] = { _mm_set1_ps(1.0f), _mm_set1_ps(1.0f), _mm_set1_ps(1.0f) }; // corner weights
+  if (W == NormalWeighting::Uniform || W == NormalWeighting::Angle)
+  {
+    const __m128 len = _mm_sqrt_ps(Select(good, cc, _mm_set1_ps(1.0f)));
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), len);
+    cx = _mm_mul_ps(cx, inv);
+    cy = _mm_mul_ps(cy, inv);
+    cz = _mm_mul_ps(cz, inv);
+    if (W == NormalWeighting::Angle)
+    {
+      w[0] = Atan2Positive(len, dot(ax, ay, az, bx, by, bz));
+      w[1] = Atan2Positive(len, _mm_xor_ps(dot(ax, ay, az, ex, ey, ez), _mm_set1_ps(-0.0f)));
+      w[2] = Atan2Positive(len, dot(bx, by, bz, ex, ey, ez));
+    }
+  }
+  else
+  {
+    const __m128 s = _mm_set1_ps(W == NormalWeighting::Area ? 0.5f * scale : scale);
+    cx = _mm_mul_ps(cx, s);
+    cy = _mm_mul_ps(cy, s);
+    cz = _mm_mul_ps(cz, s);
+    if (W == NormalWeighting::Max)
+    {
+      const __m128 ee = dot(ex, ey, ez, ex, ey, ez);
+      const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_mul_ps(_mm_mul_ps(aa, bb), ee));
+      good = _mm_and_ps(good,
+        _mm_and_ps(_mm_cmpgt_ps(inv, _mm_setzero_ps()), _mm_cmple_ps(inv, _mm_set1_ps(FLT_MAX))));
+      w[0] = _mm_mul_ps(ee, inv);
+      w[1] = _mm_mul_ps(bb, inv);
+      w[2] = _mm_mul_ps(aa, inv);
+    }
+  }
+  __m128 lv = _mm_add_ps(_mm_add_ps(Abs(cx), Abs(cy)), Abs(cz));
+  _MM_TRANSPOSE4_PS(cx, cy, cz, lv); // cx..lv: each lane's (v, L1(v))
+  const __m128 v[4] = { cx, cy, cz, lv };
+  alignas(16) float wk[3][4];
+  for (int k = 0; k < 3; ++k)
+  {
+    _mm_store_ps(wk[k], w[k]);
+  }
+  const int mask = _mm_movemask_ps(good);
+  for (int i = 0; i < n; ++i)
+  {
+    __m128 c[3];
+    if (!(mask & (1 << i)))
+    {
+      emit(i, TriangleCorners<W>(p[i][0], p[i][1], p[i][2], scale, c) ? c : nullptr);
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] = W == NormalWeighting::Uniform || W == NormalWeighting::Area
+        ? v[i]
+        : _mm_mul_ps(v[i], _mm_set1_ps(wk[k][i]));
+    }
+    emit(i, c);
+  }
+}
+
+/**
  * FinalizeNormal for four consecutive accumulators (x, y, z, l1 each, 16-byte aligned), writing
  * 12 packed floats. Returns the number of fallbacks.
  */

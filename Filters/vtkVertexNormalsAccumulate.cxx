@@ -164,10 +164,81 @@ struct BlockWorker
     }
   }
 
+  // The corners of up to four triangles (sse::TriangleCorners4), added to their targets.
+  void Corners4(const __m128 p[4][3], double* const q[4][3], const bool first[4], int n,
+    vtkIdType& degenerate) const
+  {
+    vtkShadingCore::sse::TriangleCorners4<W>(p, n, this->Scale,
+      [&](int i, const __m128* c)
+      {
+        if (!c)
+        {
+          degenerate += first[i] ? 1 : 0;
+          return;
+        }
+        AddCorner(q[i][0], c[0]);
+        AddCorner(q[i][1], c[1]);
+        AddCorner(q[i][2], c[2]);
+      });
+  }
+
+  // TrianglesSSE for Angle: four triangles at a time (Corners4), since the arctangents' latency
+  // dominates. The other weightings are faster one at a time (measured: batching them cost
+  // Area, Uniform and Max 10 to 15 %).
+  template <bool Prefetch, typename TIdT>
+  void TrianglesAngle4(
+    const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
+  {
+    const TIdT* conn = tris.Conn;
+    const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
+    const bool safeLoads = tris.SafeLoads;
+    double* a = reinterpret_cast<double*>(block.Acc);
+    const float* pts = reinterpret_cast<const float*>(this->Pts);
+    // The triangles waiting for Corners4.
+    __m128 batch[4][3];
+    double* targets[4][3];
+    bool first[4];
+    int pending = 0;
+    for (vtkIdType t = c0; t < c1; ++t)
+    {
+      const TIdT* tri = conn + 3 * t;
+      if (Prefetch && t + kPrefetch < c1)
+      {
+        this->PrefetchTriangle(tri + 3 * kPrefetch, b0, bn, a);
+      }
+      const CornerIds v = LocateCorners(tri, b0, bn);
+      if (!(v.In[0] | v.In[1] | v.In[2]))
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        batch[pending][k] = safeLoads ? _mm_loadu_ps(pts + 3 * v.Id[k]) : this->Load(v.Id[k]);
+        // Corners outside the block go to the sink slot at index bn (never read): no branches.
+        targets[pending][k] = a + 4 * (v.In[k] ? v.Id[k] - b0 : bn);
+      }
+      first[pending] = v.In[0];
+      if (++pending == 4)
+      {
+        this->Corners4(batch, targets, first, pending, degenerate);
+        pending = 0;
+      }
+    }
+    if (pending > 0)
+    {
+      this->Corners4(batch, targets, first, pending, degenerate);
+    }
+  }
+
   template <bool Prefetch, typename TIdT>
   void TrianglesSSE(
     const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
   {
+    if (W == NormalWeighting::Angle)
+    {
+      this->TrianglesAngle4<Prefetch>(tris, block, degenerate);
+      return;
+    }
     const TIdT* conn = tris.Conn;
     const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
     const bool safeLoads = tris.SafeLoads;

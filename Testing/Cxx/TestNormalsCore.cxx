@@ -327,6 +327,97 @@ TEST(NormalsCore, SSETwinsGiveTheScalarBits)
   EXPECT_GT(precise, 0);
 }
 
+// Four triangles a lane each (sse::TriangleCorners4) give each one's scalar bits, whatever
+// their mix: well-shaped, needles and extreme scales (the precise path), degenerate; batches of
+// 1 to 4.
+TEST(NormalsCore, FourTrianglesAtOnceGiveTheScalarBits)
+{
+  Rng rng;
+  int mismatches = 0, lanes = 0, fallbacks = 0;
+  for (int batch = 0; batch < 40000; ++batch)
+  {
+    const int n = 1 + batch % 4;
+    Vec3<float> p[4][3];
+    __m128 l[4][3];
+    for (int i = 0; i < n; ++i)
+    {
+      for (auto& q : p[i])
+      {
+        q = { rng.Next(), rng.Next(), rng.Next() };
+      }
+      const int kind = (batch * 7 + i * 3) % 6;
+      if (kind == 1) // needle
+      {
+        p[i][2] = { p[i][1].x + 1e-6f * p[i][2].x, p[i][1].y + 1e-6f * p[i][2].y, p[i][1].z };
+      }
+      else if (kind == 2) // tiny or huge
+      {
+        for (auto& q : p[i])
+        {
+          q = Scale(q, (batch & 8) ? 1e-15f : 1e15f);
+        }
+      }
+      else if (kind == 3) // degenerate
+      {
+        p[i][2] = p[i][1];
+      }
+      fallbacks += kind >= 1 && kind <= 3 ? 1 : 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        l[i][k] = _mm_set_ps(0.f, p[i][k].z, p[i][k].y, p[i][k].x);
+      }
+    }
+    for (NormalWeighting w : kAll)
+    {
+      __m128 v[4][3];
+      bool ok[4] = { false, false, false, false };
+      int emitted = 0;
+      auto keep = [&](int i, const __m128* c)
+      {
+        ++emitted;
+        ok[i] = c != nullptr;
+        for (int k = 0; c && k < 3; ++k)
+        {
+          v[i][k] = c[k];
+        }
+      };
+      switch (w)
+      {
+        case NormalWeighting::Uniform:
+          sse::TriangleCorners4<NormalWeighting::Uniform>(l, n, 0.5f, keep);
+          break;
+        case NormalWeighting::Area:
+          sse::TriangleCorners4<NormalWeighting::Area>(l, n, 0.5f, keep);
+          break;
+        case NormalWeighting::Angle:
+          sse::TriangleCorners4<NormalWeighting::Angle>(l, n, 0.5f, keep);
+          break;
+        case NormalWeighting::Max:
+          sse::TriangleCorners4<NormalWeighting::Max>(l, n, 0.5f, keep);
+          break;
+      }
+      ASSERT_EQ(emitted, n);
+      for (int i = 0; i < n; ++i)
+      {
+        Corner ref[3];
+        const bool okRef = TriangleCorners(w, p[i][0], p[i][1], p[i][2], 0.5f, ref);
+        ASSERT_EQ(ok[i], okRef);
+        ++lanes;
+        for (int k = 0; okRef && k < 3; ++k)
+        {
+          alignas(16) float got[4];
+          _mm_store_ps(got, v[i][k]);
+          mismatches += !SameBits(got[0], ref[k].x) + !SameBits(got[1], ref[k].y) +
+            !SameBits(got[2], ref[k].z) + !SameBits(got[3], ref[k].l1);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(lanes, 100000);
+  EXPECT_GT(fallbacks, 10000);
+}
+
 TEST(NormalsCore, SSEFinalizeGivesTheScalarBits)
 {
   Rng rng;
