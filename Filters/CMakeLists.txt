@@ -18,6 +18,7 @@ vtk_module_add_module(vtkShading::Filters
     vtkVertexNormalsTopology.cxx
   PRIVATE_HEADERS
     vtkShadingNormalsCore.h
+    vtkShadingNormalsCoreSSE.h
     vtkVertexNormalsAccumulate.h
     vtkVertexNormalsCellNormals.h
     vtkVertexNormalsPoints.h

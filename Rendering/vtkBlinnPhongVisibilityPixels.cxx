@@ -19,6 +19,17 @@ using vtkBlinnPhongVisibility::VisibilityBatch;
 
 namespace
 {
+// What a table of pixels depends on: the composite projection, the eye, parallel or not, and
+// the viewport.
+std::vector<double> ViewKey(
+  const double matrix[16], const glm::dvec3& eye, bool parallel, const int viewport[4])
+{
+  std::vector<double> view(matrix, matrix + 16);
+  view.insert(view.end(), { eye.x, eye.y, eye.z, parallel ? 1.0 : 0.0 });
+  view.insert(view.end(), viewport, viewport + 4);
+  return view;
+}
+
 // The columns of m (VTK's matrices are row-major).
 void Columns(vtkMatrix4x4* m, glm::dvec4 col[4])
 {
@@ -47,15 +58,11 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
   inv->DeepCopy(cam->GetCompositeProjectionTransformMatrix(
     h > 0 ? static_cast<double>(w) / h : 1.0, -1.0, 1.0));
   const bool parallel = cam->GetParallelProjection() != 0;
-  std::vector<double> view(inv->GetData(), inv->GetData() + 16);
-  view.insert(view.end(), { eye.x, eye.y, eye.z, parallel ? 1.0 : 0.0 });
-  view.insert(view.end(), this->Viewport, this->Viewport + 4);
+  std::vector<double> view = ViewKey(inv->GetData(), eye, parallel, this->Viewport);
   std::vector<float>& target = table ? table->Data : this->Values;
   this->UploadData = &target;
-  if (table && table->Valid && table->ViewKey == view)
+  if (this->ReusePixels(table, view, counters))
   {
-    counters.CachedPoints += table->ValidPoints;
-    this->UploadStamp = table->Stamp;
     return;
   }
   const bool rasterized =
@@ -137,26 +144,21 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
         }
         for (size_t k = 0; k < n; ++k)
         {
-          if (ids && freeCells && hits[k].Mesh >= 0 &&
-            ShadowCulling::Covers(freeCells[ids[column[k]] - 1], ShadowCulling::Cell(hits[k].B)))
+          const size_t pix = row + column[k];
+          // No point where culling decides: a cell of its triangle no shadow reaches (its 1s
+          // stay), or one where it decides every light (DecidedShadows writes the values).
+          if (hits[k].Mesh < 0 ||
+            (ids && freeCells &&
+              (ShadowCulling::Covers(
+                 freeCells[ids[column[k]] - 1], ShadowCulling::Cell(hits[k].B)) ||
+                rays.DecidedShadows(hits[k], origins[k], out + pix * stride, batch.Counts))))
           {
-            ++unshadowed; // in a cell of its triangle that no shadow reaches
+            unshadowed += hits[k].Mesh >= 0 ? 1 : 0;
             continue;
           }
-          if (ids && freeCells && hits[k].Mesh >= 0 &&
-            rays.DecidedShadows(
-              hits[k], origins[k], out + (row + column[k]) * stride, batch.Counts))
-          {
-            ++unshadowed; // culling decides every light there: no point, no ray
-            continue;
-          }
-          if (hits[k].Mesh >= 0)
-          {
-            const size_t pix = row + column[k];
-            const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
-            batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
-            ++found;
-          }
+          const uint64_t key = static_cast<uint64_t>(pix) | (uint64_t(1) << 63);
+          batch.Add(rays.FragmentShadePoint(hits[k], origins[k], key), out + pix * stride);
+          ++found;
         }
       }
       points += found + unshadowed;
@@ -164,6 +166,21 @@ void vtkBlinnPhongVisibilityStage::TracePixels(
     });
   counters.RasterPoints += rasterPoints;
   this->KeepPixels(table, std::move(view), points);
+}
+
+//------------------------------------------------------------------------------
+// Whether `table` holds the pixels of camera and viewport `view` already: then they are the
+// frame's (counted as cached), and nothing is traced.
+bool vtkBlinnPhongVisibilityStage::ReusePixels(
+  const Table* table, const std::vector<double>& view, Counters& counters)
+{
+  if (!table || !table->Valid || table->ViewKey != view)
+  {
+    return false;
+  }
+  counters.CachedPoints += table->ValidPoints;
+  this->UploadStamp = table->Stamp;
+  return true;
 }
 
 //------------------------------------------------------------------------------

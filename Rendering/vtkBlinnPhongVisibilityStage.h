@@ -145,6 +145,7 @@ private:
   void CullShadows(bool enabled, bool needed, Counters& counters);
   size_t LayOut(vtkRenderer* renderer, const vtkBlinnPhongScenePlan& plan);
   void TracePixels(vtkRenderer* renderer, Table* table, bool raster, Counters& counters);
+  bool ReusePixels(const Table* table, const std::vector<double>& view, Counters& counters);
   void KeepPixels(Table* table, std::vector<double>&& view, long long points);
   bool RasterLayer(vtkRenderer* renderer, const double worldToClip[16], const glm::dvec3* eye);
   void TraceTriangles(size_t mesh, const glm::dvec3& eye, Table* table, Counters& counters);

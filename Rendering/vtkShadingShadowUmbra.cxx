@@ -91,18 +91,13 @@ int CrossingParity(const std::vector<glm::dvec3>& points,
   }
   return parity;
 }
-}
 
-bool ShadowCulling::InnerBall(
-  const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball)
+// Coincident corners are one vertex (a seam split for its normals is still closed). A
+// coordinate within 1e-9 of the mesh's magnitude of 0 counts as 0: a pole's corners computed as
+// r sin(pi) cos(phi) differ by 1e-17, far below any float test's resolution. Returns each
+// point's representative.
+std::vector<uint32_t> MergeCoincident(const std::vector<glm::dvec3>& points)
 {
-  if (triangles.size() < 4)
-  {
-    return false;
-  }
-  // Coincident corners are one vertex (a seam split for its normals is still closed). A
-  // coordinate within 1e-9 of the mesh's magnitude of 0 counts as 0: a pole's corners computed
-  // as r sin(pi) cos(phi) differ by 1e-17, far below any float test's resolution.
   double magnitude = 0.0;
   for (const glm::dvec3& p : points)
   {
@@ -122,11 +117,20 @@ bool ShadowCulling::InnerBall(
   {
     same[order[k]] = k > 0 && key(order[k]) == key(order[k - 1]) ? same[order[k - 1]] : order[k];
   }
-  // Each edge once per use, with the direction its triangle runs along it.
-  std::vector<std::pair<uint64_t, bool>> edges;
+  return same;
+}
+
+// Whether the triangles form a closed surface (finite corners, no collapsed edge, each edge on
+// exactly two triangles once coincident corners merge); `coherent`: the two triangles of every
+// edge run along it in opposite directions. lo, hi: the corners' box.
+bool Closed(const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles,
+  bool& coherent, glm::dvec3& lo, glm::dvec3& hi)
+{
+  const std::vector<uint32_t> same = MergeCoincident(points);
+  std::vector<std::pair<uint64_t, bool>> edges; // each use of an edge, with its direction
   edges.reserve(3 * triangles.size());
-  ball.Lo = glm::dvec3(std::numeric_limits<double>::infinity());
-  ball.Hi = -ball.Lo;
+  lo = glm::dvec3(std::numeric_limits<double>::infinity());
+  hi = -lo;
   for (const glm::u32vec3& t : triangles)
   {
     const uint32_t ids[3] = { t.x, t.y, t.z };
@@ -136,8 +140,8 @@ bool ShadowCulling::InnerBall(
       {
         return false; // a triangle Embree does not hold: the surface has a hole
       }
-      ball.Lo = glm::min(ball.Lo, points[ids[k]]);
-      ball.Hi = glm::max(ball.Hi, points[ids[k]]);
+      lo = glm::min(lo, points[ids[k]]);
+      hi = glm::max(hi, points[ids[k]]);
     }
     for (int k = 0; k < 3; ++k)
     {
@@ -150,7 +154,7 @@ bool ShadowCulling::InnerBall(
     }
   }
   std::sort(edges.begin(), edges.end());
-  bool coherent = true; // the two triangles of every edge run along it in opposite directions
+  coherent = true;
   for (size_t k = 0; k < edges.size(); k += 2)
   {
     if (k + 1 >= edges.size() || edges[k].first != edges[k + 1].first ||
@@ -159,6 +163,40 @@ bool ShadowCulling::InnerBall(
       return false; // an edge on one triangle, or on more than two: not closed
     }
     coherent = coherent && edges[k].second != edges[k + 1].second;
+  }
+  return true;
+}
+
+// Star-shaped around c: every triangle's plane leaves c strictly on one side, the same for all
+// (by their corner order). +1: their normals face away from c; -1: towards it; 0: neither.
+int StarSide(const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles,
+  const glm::dvec3& c, double r)
+{
+  size_t away = 0, towards = 0;
+  for (const glm::u32vec3& t : triangles)
+  {
+    const glm::dvec3 e1 = points[t.y] - points[t.x], e2 = points[t.z] - points[t.x];
+    const glm::dvec3 n = glm::cross(e1, e2);
+    const double len = glm::length(n);
+    const double h = len > 0.0 ? glm::dot(n, points[t.x] - c) / len : 0.0;
+    // (A sliver, sin below 1e-5, might change orientation with rounding: not trusted.)
+    if (!(std::fabs(h) > 1e-6 * r) || !(len > 1e-5 * glm::length(e1) * glm::length(e2)))
+    {
+      return 0; // c (nearly) in its plane, or a sliver: not known star-shaped
+    }
+    ++(h > 0.0 ? away : towards);
+  }
+  return (away == 0) == (towards == 0) ? 0 : (away > 0 ? 1 : -1);
+}
+}
+
+bool ShadowCulling::InnerBall(
+  const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball)
+{
+  bool coherent = false;
+  if (triangles.size() < 4 || !Closed(points, triangles, coherent, ball.Lo, ball.Hi))
+  {
+    return false;
   }
   // The centre: the corners' mean or the box's centre, whichever is deeper inside. Inside means
   // an odd number of crossings along at least two of three rays and no ray with an even number
@@ -201,28 +239,7 @@ bool ShadowCulling::InnerBall(
   {
     return false;
   }
-  // Star-shaped around C: every triangle's plane leaves C strictly on one side, the same for all
-  // (by their corner order) on a coherently oriented surface.
-  ball.Outward = 0;
-  size_t away = 0, towards = 0;
-  for (const glm::u32vec3& t : triangles)
-  {
-    const glm::dvec3 e1 = points[t.y] - points[t.x], e2 = points[t.z] - points[t.x];
-    const glm::dvec3 n = glm::cross(e1, e2);
-    const double len = glm::length(n);
-    const double h = len > 0.0 ? glm::dot(n, points[t.x] - ball.C) / len : 0.0;
-    // (A sliver, sin below 1e-5, might change orientation with rounding: not trusted.)
-    if (!(std::fabs(h) > 1e-6 * ball.R) || !(len > 1e-5 * glm::length(e1) * glm::length(e2)))
-    {
-      away = towards = 1; // C (nearly) in its plane, or a sliver: not known star-shaped
-      break;
-    }
-    ++(h > 0.0 ? away : towards);
-  }
-  if (coherent && (away == 0) != (towards == 0))
-  {
-    ball.Outward = away > 0 ? 1 : -1;
-  }
+  ball.Outward = coherent ? StarSide(points, triangles, ball.C, ball.R) : 0;
   return true;
 }
 
