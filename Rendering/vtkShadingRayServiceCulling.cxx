@@ -122,9 +122,7 @@ int RayService::BackFaceSide(int32_t mesh, const glm::dvec3& eye) const
   }
   // The eye outside the mesh's box (so outside the mesh), by more than rounding.
   const ShadowCulling::Ball& b = in.MeshBalls[mesh];
-  const glm::dvec3 e = eye - in.Center;
-  const glm::dvec3 gap = glm::max(b.Lo - e, e - b.Hi);
-  const double clear = std::max({ gap.x, gap.y, gap.z });
+  const double clear = b.Clearance(eye - in.Center);
   return clear > 1e-6 * glm::length(b.Hi - b.Lo) && std::isfinite(clear) ? b.Outward : 0;
 }
 

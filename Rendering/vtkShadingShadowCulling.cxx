@@ -359,9 +359,7 @@ uint32_t ShadowCulling::Classify(
   {
     return AllCells;
   }
-  const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
-    glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
-  if (!(longest > this->Extent / 64.0))
+  if (!this->HasCells(tri))
   {
     return 0u;
   }

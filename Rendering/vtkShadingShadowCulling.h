@@ -108,6 +108,12 @@ public:
     /// the ray's origin: along any ray from C the surface is crossed outwards only, so the
     /// winding number is never negative, and a first crossing from outside (winding 0) enters.
     int Outward = 0;
+    /// How far p lies outside the mesh's box (along its farthest axis; <= 0 inside it).
+    double Clearance(const glm::dvec3& p) const
+    {
+      const glm::dvec3 gap = glm::max(this->Lo - p, p - this->Hi);
+      return std::max({ gap.x, gap.y, gap.z });
+    }
   };
   static bool InnerBall(
     const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball);
@@ -127,6 +133,14 @@ private:
     int32_t Count = 0; // leaf: its triangles (> 0); inner: 0
   };
   struct Volume;
+  /// Whether a triangle is large enough for its cells to be classified (longest edge above
+  /// 1/64 of the scene's diagonal).
+  bool HasCells(const glm::dvec3 tri[3]) const
+  {
+    const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
+      glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
+    return longest > this->Extent / 64.0;
+  }
   /// f(bit, corners) for each cell of `tri`'s 4 x 4 grid: its bit (Cell's numbering) and its
   /// three corners.
   template <typename F>

@@ -282,9 +282,7 @@ uint32_t ShadowCulling::ClassifyBlocked(int32_t t, const glm::dvec3& light, bool
   {
     return 0u;
   }
-  const double longest = std::sqrt(std::max({ glm::dot(tri[1] - tri[0], tri[1] - tri[0]),
-    glm::dot(tri[2] - tri[1], tri[2] - tri[1]), glm::dot(tri[0] - tri[2], tri[0] - tri[2]) }));
-  const bool cells = longest > this->Extent / 64.0;
+  const bool cells = this->HasCells(tri);
   uint32_t mask = 0u;
   for (const Ball& b : this->Balls)
   {
@@ -292,9 +290,8 @@ uint32_t ShadowCulling::ClassifyBlocked(int32_t t, const glm::dvec3& light, bool
     {
       // The light outside the mesh's box (so outside the mesh), far enough that the crossing
       // lies before the rays' end.
-      const glm::dvec3 gap = glm::max(b.Lo - light, light - b.Hi);
-      const double clear = std::max({ gap.x, gap.y, gap.z });
-      if (!(clear > 2.0 * this->Margin + 1e-6 * (glm::length(light - b.C) + this->Extent)))
+      if (!(b.Clearance(light) >
+            2.0 * this->Margin + 1e-6 * (glm::length(light - b.C) + this->Extent)))
       {
         continue;
       }
