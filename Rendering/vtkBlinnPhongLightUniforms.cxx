@@ -88,8 +88,6 @@ void vtkBlinnPhongLightUniforms::SetLight(
     this->SpecularI[i][k] = static_cast<float>(light.SpecularI[k]);
     this->Attenuation[i][k] = static_cast<float>(light.Attenuation[k]);
   }
-  this->Positional[i] = light.Positional ? 1 : 0;
-  this->Spot[i] = light.Spot ? 1 : 0;
   this->CosCone[i] = static_cast<float>(light.CosCone);
   this->SpotExponent[i] = static_cast<float>(light.SpotExponent);
 }
@@ -100,13 +98,11 @@ void vtkBlinnPhongLightUniforms::Apply(vtkShaderProgram* program, vtkProp* prop,
 {
   program->SetUniform3f("bpAmbientLight", this->Ambient);
   const int n = MaximumNumberOfLights;
-  program->SetUniform1iv("bpLightPositional", n, this->Positional);
   program->SetUniform3fv("bpLightPosition", n, this->Position);
   program->SetUniform3fv("bpLightToLight", n, this->ToLight);
   program->SetUniform3fv("bpLightDiffuseI", n, this->DiffuseI);
   program->SetUniform3fv("bpLightSpecularI", n, this->SpecularI);
   program->SetUniform3fv("bpLightAttenuation", n, this->Attenuation);
-  program->SetUniform1iv("bpLightSpot", n, this->Spot);
   program->SetUniform1fv("bpLightCosCone", n, this->CosCone);
   program->SetUniform1fv("bpLightSpotExponent", n, this->SpotExponent);
   program->SetUniform3fv("bpLightSpotDirection", n, this->SpotDirection);

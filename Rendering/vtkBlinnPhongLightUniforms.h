@@ -44,13 +44,11 @@ private:
 
   std::vector<vtkShadingScene::SceneLight> World;
   int NumberOfLights = 0;
-  int Positional[MaximumNumberOfLights] = {};
   float Position[MaximumNumberOfLights][3] = {};
   float ToLight[MaximumNumberOfLights][3] = {};
   float DiffuseI[MaximumNumberOfLights][3] = {};
   float SpecularI[MaximumNumberOfLights][3] = {};
   float Attenuation[MaximumNumberOfLights][3] = {};
-  int Spot[MaximumNumberOfLights] = {};
   float CosCone[MaximumNumberOfLights] = {};
   float SpotExponent[MaximumNumberOfLights] = {};
   float SpotDirection[MaximumNumberOfLights][3] = {};

@@ -18,6 +18,7 @@ vtkBlinnPhongScenePlan vtkBlinnPhongScenePlan::Make(
     const vtkShadingCore::BlinnPhongLight& l = lights[i].Light;
     plan.Positional = plan.Positional || l.Positional;
     plan.Spot = plan.Spot || l.Spot;
+    plan.LightKinds += l.Positional ? (l.Spot ? 's' : 'p') : 'd';
     specularLight = specularLight || l.SpecularI != glm::dvec3(0.0);
     shadowLight = shadowLight || l.ShadowAttenuation > 0.0;
   }
@@ -50,11 +51,8 @@ std::string vtkBlinnPhongScenePlan::Key() const
   }
   if (this->Positional)
   {
-    k << (this->VTKFalloff ? " falloff=vtk" : " falloff=1/r^2");
-  }
-  if (this->Spot)
-  {
-    k << " spot";
+    k << (this->VTKFalloff ? " falloff=vtk" : " falloff=1/r^2") << (this->Spot ? " spot" : "")
+      << " kinds=" << this->LightKinds;
   }
   if (this->Shadows)
   {
@@ -84,6 +82,14 @@ std::string vtkBlinnPhongScenePlan::Defines() const
   if (this->Positional)
   {
     d << "#define BP_POSITIONAL\n";
+    // 0 directional, 1 positional, 2 spot: a constant array, indexed by the unrolled loop.
+    d << "#define BP_LIGHT_KINDS int[](";
+    for (size_t i = 0; i < this->LightKinds.size(); ++i)
+    {
+      const char c = this->LightKinds[i];
+      d << (i ? "," : "") << (c == 's' ? 2 : (c == 'p' ? 1 : 0));
+    }
+    d << ")\n";
     if (this->VTKFalloff)
     {
       d << "#define BP_FALLOFF_VTK\n";

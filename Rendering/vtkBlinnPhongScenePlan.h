@@ -39,6 +39,9 @@ public:
   bool Specular = false; ///< some lit prop has ks > 0 and some light a specular colour
   bool Positional = false;
   bool Spot = false;
+  /// Each evaluated light's kind, fixed at compile time: 'd' directional, 'p' positional, 's'
+  /// spot (the shader tests no light's kind per fragment).
+  std::string LightKinds;
   bool VTKFalloff = false;
   bool Shadows = false;      ///< UseShadows, a light with ShadowAttenuation > 0, and a lit surface
   bool AO = false;           ///< AmbientOcclusionSamples > 0 and an ambient term

@@ -7,7 +7,9 @@ uniform vec3 bpLightSpecularI[BP_MAX_LIGHTS];     // intensity x specular colour
 uniform float bpSpecularPowerOverride;            // < 0: use the property's power
 #endif
 #ifdef BP_POSITIONAL
-uniform int bpLightPositional[BP_MAX_LIGHTS];
+// Each light's kind, fixed at compile time (the plan's key names them): 0 directional,
+// 1 positional, 2 spot. After the light loop unrolls, no kind is tested per point.
+const int bpLightKind[] = BP_LIGHT_KINDS;
 uniform vec3 bpLightPosition[BP_MAX_LIGHTS];      // VC
 #ifdef BP_FALLOFF_VTK
 uniform vec3 bpLightAttenuation[BP_MAX_LIGHTS];   // VTK's (constant, linear, quadratic)
@@ -15,7 +17,6 @@ uniform vec3 bpLightAttenuation[BP_MAX_LIGHTS];   // VTK's (constant, linear, qu
 uniform float bpMinDistance2;
 #endif
 #ifdef BP_SPOT
-uniform int bpLightSpot[BP_MAX_LIGHTS];
 uniform float bpLightCosCone[BP_MAX_LIGHTS];
 uniform float bpLightSpotExponent[BP_MAX_LIGHTS];
 uniform vec3 bpLightSpotDirection[BP_MAX_LIGHTS]; // VC unit vector the spot points along
@@ -54,18 +55,12 @@ float bpPowerOf(float p)
 #endif
 }
 
-// max(0, x)^p with the defined values (p >= 0).
+// max(0, x)^p with the defined values (p >= 0): 1 for p = 0, else 0 where x <= 0 or x is NaN.
+// Selects, not branches (the pow of a lane that is not taken is discarded).
 float bpSpecularPower(float x, float p)
 {
-  if (p == 0.0)
-  {
-    return 1.0;
-  }
-  if (!(x > 0.0))
-  {
-    return 0.0;
-  }
-  return pow(min(x, 1.0), p);
+  float y = pow(min(x, 1.0), p);
+  return p == 0.0 ? 1.0 : (x > 0.0 ? y : 0.0);
 }
 
 // Unit direction towards the eye; `n` when it has none (a point at the eye).
@@ -80,20 +75,19 @@ vec3 bpViewDirection(vec3 p, vec3 n)
 }
 
 // Light i at point p: the unit vector l towards it and its attenuation (falloff and spot);
-// false when it adds nothing there (a light exactly at the point, outside the spot cone).
+// false when it adds nothing there (a light exactly at the point, outside the spot cone). Then
+// l and atten may be anything: the callers select, they do not branch.
 bool bpLightGeometry(int i, vec3 p, out vec3 l, out float atten)
 {
   l = bpLightToLight[i];
   atten = 1.0;
+  bool on = true;
 #ifdef BP_POSITIONAL
-  if (bpLightPositional[i] != 0)
+  if (bpLightKind[i] != 0)
   {
     vec3 d = bpLightPosition[i] - p;
     float r2 = dot(d, d);
-    if (!(r2 > 0.0))
-    {
-      return false; // a light exactly at the point has no direction
-    }
+    on = r2 > 0.0; // a light exactly at the point has no direction
     float r = sqrt(r2);
     l = d / r;
 #ifdef BP_FALLOFF_VTK
@@ -104,36 +98,17 @@ bool bpLightGeometry(int i, vec3 p, out vec3 l, out float atten)
     atten = 1.0 / max(r2, bpMinDistance2);
 #endif
 #ifdef BP_SPOT
-    if (bpLightSpot[i] != 0)
+    if (bpLightKind[i] == 2)
     {
       float c = dot(-l, bpLightSpotDirection[i]);
-      if (c < bpLightCosCone[i])
-      {
-        return false;
-      }
+      on = on && c >= bpLightCosCone[i];
       atten *= bpSpecularPower(c, bpLightSpotExponent[i]);
     }
 #endif
     atten = min(atten, 1.0e30); // keeps 0 * atten finite
   }
 #endif
-  return true;
-}
-
-// One light's terms on the side of unit normal n (nl = n.l > 0 there): adds to D and S.
-void bpAddLight(int i, vec3 n, vec3 l, vec3 v, float nl, float atten, float power,
-  inout vec3 D, inout vec3 S)
-{
-  D += bpLightDiffuseI[i] * (atten * nl);
-#ifdef BP_SPECULAR
-  vec3 hv = l + v;
-  float hh = dot(hv, hv);
-  if (hh > 1.0e-12)
-  {
-    float nh = dot(n, hv) * inversesqrt(hh);
-    S += bpLightSpecularI[i] * (atten * bpSpecularPower(nh, power));
-  }
-#endif
+  return on;
 }
 
 // The light sums at point p (unit normal n, unit view direction v): D = sum I_d atten max(0,n.l)
@@ -147,15 +122,23 @@ void bpLightSums(vec3 p, vec3 n, vec3 v, float power, int visPoint, out vec3 D, 
   {
     vec3 l;
     float atten;
-    float nl;
-    if (!bpLightGeometry(i, p, l, atten) || !((nl = dot(n, l)) > 0.0))
-    {
-      continue; // no light here, or behind the surface: no diffuse, no highlight
-    }
+    bool on = bpLightGeometry(i, p, l, atten);
+    float nl = dot(n, l);
+    // No light here, or behind the surface: no diffuse, no highlight (adds 0 * 0).
+    on = on && nl > 0.0;
+    float w = on ? atten : 0.0;
+    nl = on ? nl : 0.0;
 #ifdef BP_SHADOWS
-    atten *= bpVisibilityAt(visPoint, i);
+    w *= bpVisibilityAt(visPoint, i);
 #endif
-    bpAddLight(i, n, l, v, nl, atten, power, D, S);
+    D += bpLightDiffuseI[i] * (w * nl);
+#ifdef BP_SPECULAR
+    vec3 hv = l + v;
+    float hh = dot(hv, hv);
+    float nh = dot(n, hv) * inversesqrt(hh);
+    float sp = bpSpecularPower(nh, power);
+    S += bpLightSpecularI[i] * (w * (on && hh > 1.0e-12 ? sp : 0.0));
+#endif
   }
   D = min(D, vec3(1.0e30));
   S = min(S, vec3(1.0e30));
@@ -176,32 +159,27 @@ void bpLightSumsTwoSided(vec3 p, vec3 n, vec3 v, float powerF, float powerB, int
   {
     vec3 l;
     float atten;
-    if (!bpLightGeometry(i, p, l, atten))
-    {
-      continue;
-    }
+    bool on = bpLightGeometry(i, p, l, atten);
     float nl = dot(n, l);
     bool front = nl > 0.0;
-    if (!(front || -nl > 0.0))
-    {
-      continue; // n.l = 0 (or NaN): neither side
-    }
+    on = on && (front || -nl > 0.0); // n.l = 0 (or NaN): neither side
+    float w = on ? atten : 0.0;
+    float snl = on ? abs(nl) : 0.0; // n.l on the lit side
 #ifdef BP_SHADOWS
-    atten *= bpVisibilityAt(front ? visFront : visBack, i);
+    w *= bpVisibilityAt(front ? visFront : visBack, i);
 #endif
-    vec3 d = vec3(0.0);
-    vec3 s = vec3(0.0);
-    bpAddLight(i, front ? n : -n, l, v, front ? nl : -nl, atten, front ? powerF : powerB, d, s);
-    if (front)
-    {
-      DF += d;
-      SF += s;
-    }
-    else
-    {
-      DB += d;
-      SB += s;
-    }
+    vec3 d = bpLightDiffuseI[i] * (w * snl);
+    DF += front ? d : vec3(0.0);
+    DB += front ? vec3(0.0) : d;
+#ifdef BP_SPECULAR
+    vec3 hv = l + v;
+    float hh = dot(hv, hv);
+    float nh = dot(front ? n : -n, hv) * inversesqrt(hh);
+    float sp = bpSpecularPower(nh, front ? powerF : powerB);
+    vec3 s = bpLightSpecularI[i] * (w * (on && hh > 1.0e-12 ? sp : 0.0));
+    SF += front ? s : vec3(0.0);
+    SB += front ? vec3(0.0) : s;
+#endif
   }
   DF = min(DF, vec3(1.0e30));
   SF = min(SF, vec3(1.0e30));

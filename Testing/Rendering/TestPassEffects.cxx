@@ -100,13 +100,30 @@ TEST(Effects, OnlyWhatTheSceneCallsForIsSimulated)
   g.Box->GetProperty()->SetSpecular(0.4);
   g.Ground->GetProperty()->SetAmbient(0.2);
   scene.Renderer->SetAmbient(0.3, 0.3, 0.3);
-  scene.AddLight(glm::dvec3(0.0, 0.0, 3.0), true, 4.0);
+  vtkLight* lamp = scene.AddLight(glm::dvec3(0.0, 0.0, 3.0), true, 4.0);
   scene.Render();
   key = pass->GetShaderVariantKey();
   std::printf("+ specular, ambient, point light: \"%s\"\n", key.c_str());
-  EXPECT_EQ(key, "Fragment lights=2 ambient diffuse specular falloff=1/r^2");
+  EXPECT_EQ(key, "Fragment lights=2 ambient diffuse specular falloff=1/r^2 kinds=dp");
   EXPECT_TRUE(Has(fs(), "#define BP_SPECULAR"));
   EXPECT_TRUE(Has(fs(), "#define BP_POSITIONAL"));
+  // Each light's kind is a compile-time constant: no light's kind is a uniform.
+  EXPECT_TRUE(Has(fs(), "#define BP_LIGHT_KINDS int[](0,1)"));
+  EXPECT_FALSE(Has(fs(), "bpLightPositional"));
+  EXPECT_FALSE(Has(fs(), "#define BP_SPOT"));
+  // The point light turned into a spot and back: a variant of its own, then the first again.
+  const vtkIdType builds = pass->GetNumberOfShaderBuilds();
+  lamp->SetFocalPoint(0.0, 0.0, 0.0);
+  lamp->SetConeAngle(40.0);
+  scene.Render();
+  EXPECT_EQ(std::string(pass->GetShaderVariantKey()),
+    "Fragment lights=2 ambient diffuse specular falloff=1/r^2 spot kinds=ds");
+  EXPECT_TRUE(Has(fs(), "#define BP_LIGHT_KINDS int[](0,2)"));
+  EXPECT_TRUE(Has(fs(), "#define BP_SPOT"));
+  EXPECT_GT(pass->GetNumberOfShaderBuilds(), builds);
+  lamp->SetConeAngle(180.0);
+  scene.Render();
+  EXPECT_EQ(std::string(pass->GetShaderVariantKey()), key);
   EXPECT_TRUE(Has(fs(), "ambientColor * bpAmbientLight"));
   EXPECT_EQ(pass->GetNumberOfBVHBuilds(), 0);
   EXPECT_EQ(pass->GetNumberOfRaysLastFrame(), 0);
