@@ -17,6 +17,8 @@ add_library(vtkShadingRenderingCore STATIC
   vtkShadingRayServiceCulling.cxx
   vtkShadingShadowCulling.h
   vtkShadingShadowCulling.cxx
+  vtkShadingHiddenFaces.h
+  vtkShadingHiddenFaces.cxx
   vtkShadingShadowUmbra.cxx
   vtkShadingPrimaryLayer.h
   vtkShadingPrimaryLayer.cxx
@@ -63,6 +65,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingSceneReader.cxx
     vtkBlinnPhongCompositeLayout.cxx
     vtkBlinnPhongFaceBuffers.cxx
+    vtkBlinnPhongHiddenFaces.cxx
     vtkShadingSceneExtras.cxx
     vtkBlinnPhongScenePlan.cxx
     vtkBlinnPhongLightUniforms.cxx
@@ -80,6 +83,7 @@ vtk_module_add_module(vtkShading::Rendering
     vtkShadingSettingChecks.h
     vtkBlinnPhongCompositeLayout.h
     vtkBlinnPhongFaceBuffers.h
+    vtkBlinnPhongHiddenFaces.h
     vtkBlinnPhongScenePlan.h
     vtkBlinnPhongLightUniforms.h
     vtkBlinnPhongProgramBudget.h

@@ -68,6 +68,24 @@ public:
     vtkOpenGLVertexBufferObjectGroup* vbos = m->*(&vtkBlinnPhongMapperAccess::VBOs);
     return vbos ? vbos->GetVBO(attribute) : nullptr;
   }
+  /// When the mapper last built its buffers (its IBOs hold what it uploaded then).
+  static vtkMTimeType BuildTime(vtkOpenGLPolyDataMapper* m)
+  {
+    return (m->*(&vtkBlinnPhongMapperAccess::VBOBuildTime)).GetMTime();
+  }
+  /// The index buffer of the mapper's triangles (not its strips).
+  static vtkOpenGLIndexBufferObject* TrianglesIBO(
+    vtkOpenGLPolyDataMapper* m, vtkOpenGLVertexArrayObject* vao)
+  {
+    vtkOpenGLHelper& tris = (m->*(&vtkBlinnPhongMapperAccess::Primitives))[PrimitiveTris];
+    return vao && tris.VAO == vao ? tris.IBO : nullptr;
+  }
+  /// Whether the shader reads cell colours or normals by gl_PrimitiveID.
+  static bool CellData(vtkOpenGLPolyDataMapper* m)
+  {
+    return m->*(&vtkBlinnPhongMapperAccess::HaveCellScalars) ||
+      m->*(&vtkBlinnPhongMapperAccess::HaveCellNormals);
+  }
   static bool DrawingVerticesOrSelection(vtkOpenGLPolyDataMapper* m)
   {
     return m->*(&vtkBlinnPhongMapperAccess::DrawingVertices) ||

@@ -3,6 +3,7 @@
 
 // The stages of a frame, in order (see ARCHITECTURE.md).
 #include "vtkBlinnPhongFaceBuffers.h"
+#include "vtkBlinnPhongHiddenFaces.h"
 #include "vtkBlinnPhongLightUniforms.h"
 #include "vtkBlinnPhongProgramBudget.h"
 #include "vtkBlinnPhongScenePlan.h"
@@ -35,7 +36,8 @@ struct vtkBlinnPhongPass::Internals
   std::string VariantKey;
   vtkBlinnPhongShaderBuilder Shaders;
   vtkBlinnPhongVisibilityStage Visibility;
-  vtkBlinnPhongFaceBuffers Faces; // Face without a geometry shader
+  vtkBlinnPhongFaceBuffers Faces;       // Face without a geometry shader
+  vtkBlinnPhongHiddenFaces HiddenFaces; // the raster draws' skipped back faces
   vtkBlinnPhongProgramBudget Programs;
   vtkRenderer* Renderer = nullptr;
   // Depth peeling: the peeling pass put around the delegate's translucent step, and that step.
@@ -93,6 +95,10 @@ void vtkBlinnPhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RasterShadingPoints: " << this->RasterShadingPoints << " ("
      << this->NumberOfRasterizedShadingPointsLastFrame << " last frame, "
      << this->NumberOfHiddenBackFacesLastFrame << " hidden back faces not drawn)\n";
+  os << indent << "SkipHiddenBackFaces: " << this->SkipHiddenBackFaces << " ("
+     << this->NumberOfSkippedBackFacesLastFrame << " skipped last frame, "
+     << this->NumberOfBackFaceAnalyses << " analyses, " << this->Internal->HiddenFaces.GetMemory()
+     << " bytes)\n";
   os << indent << "ShadowCulling: " << this->ShadowCulling << " (" << this->NumberOfShadowCullings
      << " classifications, " << this->NumberOfCulledShadowRaysLastFrame
      << " rays culled last frame, " << this->NumberOfUmbraShadowRaysLastFrame
@@ -288,6 +294,7 @@ void vtkBlinnPhongPass::ReleaseGraphicsResources(vtkWindow* w)
     this->Internal->Peeling->ReleaseGraphicsResources(w);
   }
   this->Internal->Faces.ReleaseGraphicsResources(w);
+  this->Internal->HiddenFaces.Clear();
   this->Internal->Programs.Clear();
   if (this->DelegatePass)
   {
@@ -321,6 +328,9 @@ void vtkBlinnPhongPass::Render(const vtkRenderState* s)
   this->PostRender(s);
   in.Visibility.EndFrame();
   in.Faces.EndFrame();
+  in.HiddenFaces.EndFrame();
+  this->NumberOfSkippedBackFacesLastFrame = in.HiddenFaces.GetSkippedLastFrame();
+  this->NumberOfBackFaceAnalyses = in.HiddenFaces.GetNumberOfAnalyses();
   in.Programs.EndFrame(ren->GetRenderWindow(), this->MaximumShaderPrograms);
   in.Renderer = nullptr;
 }
@@ -461,6 +471,8 @@ bool vtkBlinnPhongPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstra
   }
   Internals& in = *this->Internal;
   in.Programs.Use(program);
+  // First: the draw's index count may change, and the Face buffers read it.
+  in.HiddenFaces.Apply(program, mapper, prop, vao, in.Renderer, this->SkipHiddenBackFaces != 0);
   in.Lights.Apply(program, prop, this->Falloff, this->MinimumDistance, this);
   in.Visibility.ApplyUniforms(program, mapper, prop, vao, this);
   if (!in.Faces.Apply(program, mapper, vao, in.Renderer))

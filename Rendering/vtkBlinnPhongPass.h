@@ -263,6 +263,30 @@ public:
 
   ///@{
   /**
+   * Hidden back faces skipped in the raster draws (on by default). A closed mesh that is
+   * coherently oriented and star-shaped around a point inside it (a sphere, a box, a convex
+   * body), seen by a perspective camera from outside its box, hides each of its triangles that
+   * faces away from the eye behind one that faces it: the depth test would reject them. Its
+   * stock vtkOpenGLPolyDataMapper then draws only the others (those facing away by more than
+   * 1e-3 of their distance are skipped; nearly edge-on ones stay), so the rasterizer sets up and
+   * shades about half the triangles, and the images do not change (tested pixel for pixel at
+   * every frequency). The mapper's index buffer gets its own indices back after each frame. The
+   * analysis (closedness, orientation, star shape) runs once per mapper build, from the second
+   * frame that draws it, and the selection only when the eye moves relative to the mesh.
+   * Opaque actors drawn as surfaces only; not with clipping planes, cell colours or normals,
+   * front-face culling, parallel, off-axis or stereo cameras, or Face with rays.
+   * NumberOfSkippedBackFacesLastFrame counts the triangles not drawn; NumberOfBackFaceAnalyses
+   * the analyses.
+   */
+  vtkSetMacro(SkipHiddenBackFaces, vtkTypeBool);
+  vtkGetMacro(SkipHiddenBackFaces, vtkTypeBool);
+  vtkBooleanMacro(SkipHiddenBackFaces, vtkTypeBool);
+  vtkGetMacro(NumberOfSkippedBackFacesLastFrame, vtkIdType);
+  vtkGetMacro(NumberOfBackFaceAnalyses, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Shadow culling (on by default): for each triangle and each light that casts shadows, a
    * conservative test on the CPU (a separating axis between every other triangle and the volume
    * the triangle's shadow rays sweep towards the light, with margins above any ray offset and
@@ -403,6 +427,9 @@ protected:
   vtkIdType NumberOfCulledShadowRaysLastFrame = 0;
   vtkIdType NumberOfHiddenBackFacesLastFrame = 0;
   vtkIdType NumberOfUmbraShadowRaysLastFrame = 0;
+  vtkTypeBool SkipHiddenBackFaces = 1;
+  vtkIdType NumberOfSkippedBackFacesLastFrame = 0;
+  vtkIdType NumberOfBackFaceAnalyses = 0;
 
 private:
   vtkBlinnPhongPass(const vtkBlinnPhongPass&) = delete;

@@ -258,8 +258,9 @@ public:
    * scene, the meshes that are closed, coherently oriented and star-shaped around a point
    * inside them (ShadowCulling::Ball::Outward). BackFaceSide(mesh, eye): +1 or -1 (the
    * orientation of its outward normals) for such a mesh and an `eye` outside its box, else 0.
-   * HiddenFromEye(global, eye, side): the triangle faces away from `eye` by more than 1e-3 of
-   * the distance (one seen nearly edge-on is kept: the rasterizer may round it either way).
+   * HiddenFromEye(global, eye, side): the triangle faces away from `eye` by more than
+   * HiddenFaces::Margin of the distance (one seen nearly edge-on is kept: the rasterizer may
+   * round it either way). Both are vtkShadingHiddenFaces.h's tests, which the main pass shares.
    */
   void PrepareBackFaces();
   int BackFaceSide(int32_t mesh, const glm::dvec3& eye) const;

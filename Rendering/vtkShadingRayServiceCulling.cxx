@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // RayService's shadow culling (see vtkShadingRayService.h and vtkShadingShadowCulling.h).
+#include "vtkShadingHiddenFaces.h"
 #include "vtkShadingRayService.h"
 #include "vtkShadingRayServiceInternals.h"
 
@@ -116,26 +117,22 @@ int RayService::BackFaceSide(int32_t mesh, const glm::dvec3& eye) const
 {
   const Internals& in = *this->Internal;
   if (mesh < 0 || static_cast<size_t>(mesh) >= in.MeshBalls.size() ||
-    in.MeshBalls[mesh].Outward == 0 || in.Facings.size() != in.TriMesh.size())
+    in.Facings.size() != in.TriMesh.size())
   {
     return 0;
   }
-  // The eye outside the mesh's box (so outside the mesh), by more than rounding.
-  const ShadowCulling::Ball& b = in.MeshBalls[mesh];
-  const double clear = b.Clearance(eye - in.Center);
-  return clear > 1e-6 * glm::length(b.Hi - b.Lo) && std::isfinite(clear) ? b.Outward : 0;
+  return HiddenFaces::Side(in.MeshBalls[mesh], eye - in.Center);
 }
 
 bool RayService::HiddenFromEye(int32_t global, const glm::dvec3& eye, int side) const
 {
   const Internals& in = *this->Internal;
-  if (side == 0 || global < 0 || static_cast<size_t>(global) >= in.Facings.size())
+  if (global < 0 || static_cast<size_t>(global) >= in.Facings.size())
   {
     return false;
   }
   const Internals::Facing& f = in.Facings[global];
-  const glm::dvec3 d = eye - f.P;
-  return side * glm::dot(f.N, d) < -1e-3 * glm::length(d);
+  return HiddenFaces::FacesAway(f.N, f.P, eye, side);
 }
 
 void RayService::CullShadows(int32_t begin, int32_t end) const

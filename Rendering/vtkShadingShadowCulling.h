@@ -115,8 +115,10 @@ public:
       return std::max({ gap.x, gap.y, gap.z });
     }
   };
-  static bool InnerBall(
-    const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball);
+  /// `representatives` (optional): each point's representative among its coincident points.
+  static bool InnerBall(const std::vector<glm::dvec3>& points,
+    const std::vector<glm::u32vec3>& triangles, Ball& ball,
+    std::vector<uint32_t>* representatives = nullptr);
   void SetBalls(std::vector<Ball> balls) { this->Balls = std::move(balls); }
   bool HasBalls() const { return !this->Balls.empty(); }
   uint32_t ClassifyBlocked(int32_t t, const glm::dvec3& light, bool positional) const;

@@ -124,13 +124,14 @@ std::vector<uint32_t> MergeCoincident(const std::vector<glm::dvec3>& points)
 // exactly two triangles once coincident corners merge); `coherent`: the two triangles of every
 // edge run along it in opposite directions. lo, hi: the corners' box.
 bool Closed(const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles,
-  bool& coherent, glm::dvec3& lo, glm::dvec3& hi)
+  bool& coherent, glm::dvec3& lo, glm::dvec3& hi, std::vector<uint32_t>& same)
 {
-  const std::vector<uint32_t> same = MergeCoincident(points);
-  std::vector<std::pair<uint64_t, bool>> edges; // each use of an edge, with its direction
-  edges.reserve(3 * triangles.size());
+  same = MergeCoincident(points);
   lo = glm::dvec3(std::numeric_limits<double>::infinity());
   hi = -lo;
+  // Each use of an edge, bucketed by its smaller vertex (a counting sort): its larger vertex
+  // and its direction, (b << 1) | (a < b).
+  std::vector<uint32_t> start(points.size() + 1, 0);
   for (const glm::u32vec3& t : triangles)
   {
     const uint32_t ids[3] = { t.x, t.y, t.z };
@@ -150,19 +151,38 @@ bool Closed(const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec
       {
         return false; // a collapsed edge
       }
-      edges.push_back({ (uint64_t(std::min(a, b)) << 32) | std::max(a, b), a < b });
+      ++start[std::min(a, b) + 1];
     }
   }
-  std::sort(edges.begin(), edges.end());
-  coherent = true;
-  for (size_t k = 0; k < edges.size(); k += 2)
+  for (size_t v = 0; v < points.size(); ++v)
   {
-    if (k + 1 >= edges.size() || edges[k].first != edges[k + 1].first ||
-      (k + 2 < edges.size() && edges[k + 2].first == edges[k].first))
+    start[v + 1] += start[v];
+  }
+  std::vector<uint64_t> uses(start.back());
+  std::vector<uint32_t> next(start.begin(), start.end() - 1);
+  for (const glm::u32vec3& t : triangles)
+  {
+    const uint32_t ids[3] = { t.x, t.y, t.z };
+    for (int k = 0; k < 3; ++k)
     {
-      return false; // an edge on one triangle, or on more than two: not closed
+      const uint32_t a = same[ids[k]], b = same[ids[(k + 1) % 3]];
+      uses[next[std::min(a, b)]++] = (uint64_t(std::max(a, b)) << 1) | (a < b ? 1u : 0u);
     }
-    coherent = coherent && edges[k].second != edges[k + 1].second;
+  }
+  coherent = true;
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    const auto first = uses.begin() + start[v], last = uses.begin() + start[v + 1];
+    std::sort(first, last); // a vertex's few edges
+    for (auto e = first; e != last; e += 2)
+    {
+      if (e + 1 == last || (e[0] >> 1) != (e[1] >> 1) ||
+        (e + 2 != last && (e[2] >> 1) == (e[0] >> 1)))
+      {
+        return false; // an edge on one triangle, or on more than two: not closed
+      }
+      coherent = coherent && (e[0] & 1u) != (e[1] & 1u);
+    }
   }
   return true;
 }
@@ -190,11 +210,12 @@ int StarSide(const std::vector<glm::dvec3>& points, const std::vector<glm::u32ve
 }
 }
 
-bool ShadowCulling::InnerBall(
-  const std::vector<glm::dvec3>& points, const std::vector<glm::u32vec3>& triangles, Ball& ball)
+bool ShadowCulling::InnerBall(const std::vector<glm::dvec3>& points,
+  const std::vector<glm::u32vec3>& triangles, Ball& ball, std::vector<uint32_t>* representatives)
 {
   bool coherent = false;
-  if (triangles.size() < 4 || !Closed(points, triangles, coherent, ball.Lo, ball.Hi))
+  std::vector<uint32_t> same;
+  if (triangles.size() < 4 || !Closed(points, triangles, coherent, ball.Lo, ball.Hi, same))
   {
     return false;
   }
@@ -240,6 +261,10 @@ bool ShadowCulling::InnerBall(
     return false;
   }
   ball.Outward = coherent ? StarSide(points, triangles, ball.C, ball.R) : 0;
+  if (representatives)
+  {
+    *representatives = std::move(same);
+  }
   return true;
 }
 
