@@ -57,14 +57,14 @@ size_t HiddenFaces::Select(const glm::dvec3& eye, int side, const std::vector<ui
   const float bound = static_cast<float>((Margin + 1e-6) * (glm::length(rel) + this->Radius));
   const float s = static_cast<float>(side);
   this->Away.resize(n);
-  this->Drawn.assign(this->Same.size(), 0);
+  this->NearFront.assign(this->Same.size(), 0);
   for (size_t t = 0; t < n; ++t)
   {
     const glm::vec4& q = this->Planes[t];
     const float h = s * (q.x * e.x + q.y * e.y + q.z * e.z - q.w);
     this->Away[t] = h < -bound ? 1 : 0;
   }
-  // A corner of a drawn triangle is drawn: no triangle around it is skipped (there the back
+  // No triangle around a corner of one that does not face away is skipped (there the back
   // faces meet the front ones at the silhouette, with depths that rounding may order either way).
   for (size_t t = 0; t < n; ++t)
   {
@@ -72,7 +72,7 @@ size_t HiddenFaces::Select(const glm::dvec3& eye, int side, const std::vector<ui
     {
       for (int k = 0; k < 3; ++k)
       {
-        this->Drawn[this->Same[indices[3 * t + k]]] = 1;
+        this->NearFront[this->Same[indices[3 * t + k]]] = 1;
       }
     }
   }
@@ -85,7 +85,8 @@ size_t HiddenFaces::Select(const glm::dvec3& eye, int side, const std::vector<ui
     visible[kept + 1] = b;
     visible[kept + 2] = c;
     const bool skip = this->Away[t] &&
-      !(this->Drawn[this->Same[a]] | this->Drawn[this->Same[b]] | this->Drawn[this->Same[c]]);
+      !(this->NearFront[this->Same[a]] | this->NearFront[this->Same[b]] |
+        this->NearFront[this->Same[c]]);
     kept += skip ? 0 : 3; // written always, kept only when it may be seen
   }
   visible.resize(kept);

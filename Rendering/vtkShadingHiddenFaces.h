@@ -12,11 +12,11 @@
  * rejects its fragments. (A mesh oriented inwards, Outward = -1, hides its front faces.)
  *
  * Skipped are only the triangles that face away by more than `Margin` of their distance (those
- * seen nearly edge-on have an ill-conditioned rasterised depth) and none of whose corners is a
- * corner of a drawn triangle: at the silhouette a back face meets a front one, their depths at
- * a pixel there are nearly equal, and rounding may let either win (as it does without the skip:
- * the image keeps that pixel). The pass's tests compare images with and without the skip,
- * pixel for pixel.
+ * seen nearly edge-on have an ill-conditioned rasterised depth) and all of whose neighbours
+ * (the triangles around its corners) do too: at the silhouette a back face meets a front one,
+ * their depths at a pixel there are nearly equal, and rounding may let either win (as it does
+ * without the skip: the image keeps that pixel). Coincident corners count as one. The pass's tests
+ * compare images with and without the skip, pixel for pixel.
  *
  * Build() analyses a mesh once (ShadowCulling::InnerBall); Side() says whether an eye (in the
  * mesh's coordinates) is outside its box by more than rounding; Select() writes the indices of
@@ -76,16 +76,16 @@ public:
   size_t GetMemory() const
   {
     return this->Planes.capacity() * sizeof(glm::vec4) + this->Same.capacity() * 4 +
-      this->Away.capacity() + this->Drawn.capacity();
+      this->Away.capacity() + this->NearFront.capacity();
   }
 
 private:
   ShadowCulling::Ball Ball;
   glm::dvec3 Centre{ 0.0 };
-  double Radius = 0.0;              // the farthest corner from Centre
-  std::vector<glm::vec4> Planes;    // unit normal and its offset n.(p - Centre), per triangle
-  std::vector<uint32_t> Same;       // each point's representative among its coincident points
-  std::vector<uint8_t> Away, Drawn; // Select's scratch: per triangle, per representative
+  double Radius = 0.0;                  // the farthest corner from Centre
+  std::vector<glm::vec4> Planes;        // unit normal and its offset n.(p - Centre), per triangle
+  std::vector<uint32_t> Same;           // each point's representative among its coincident points
+  std::vector<uint8_t> Away, NearFront; // Select's scratch: per triangle, per representative
 };
 
 } // namespace vtkShadingCore

@@ -19,6 +19,7 @@ set(_vtkshading_core_tests
   TestShadingSampling:vtkShadingRenderingCore
   TestShadowsBruteForce:vtkShadingRenderingCore
   TestShadowCulling:vtkShadingRenderingCore
+  TestHiddenFaces:vtkShadingRenderingCore
   TestShadingReference:vtkShadingRenderingCore
   TestShadingReferenceShadows:vtkShadingRenderingCore)
 foreach (_entry IN LISTS _vtkshading_core_tests)

@@ -9,7 +9,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 add_executable(TestBlinnPhongPass TestBlinnPhongPass.cxx TestPassMatchesReference.cxx
   TestShadingFigures.cxx TestPassEffects.cxx TestPassGeometryShaders.cxx TestVisibilityCache.cxx
   TestPassTransmission.cxx TestPassDepthPeeling.cxx TestPassComposite.cxx
-  TestPassProgramBudget.cxx TestPassShadowCulling.cxx)
+  TestPassProgramBudget.cxx TestPassShadowCulling.cxx TestPassHiddenFaces.cxx)
 target_link_libraries(TestBlinnPhongPass PRIVATE vtkShading::Shading vtkShadingRenderingCore vtkshading_testcommon
   vtkshading_examples_common
   GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingFreeType
@@ -42,6 +42,7 @@ set(_vtkshading_rendering_tests
   "BlinnPhongPassGeometryShaders:GeometryShaders.*"
   "BlinnPhongPassComposite:Composite.*"
   "BlinnPhongPassProgramBudget:ProgramBudget.*"
+  "BlinnPhongPassHiddenFaces:HiddenFaces.*"
   "ShadingFigures:Figures.*")
 foreach (_entry IN LISTS _vtkshading_rendering_tests)
   string(REPLACE ":" ";" _parts "${_entry}")
