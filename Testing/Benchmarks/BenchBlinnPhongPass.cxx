@@ -21,11 +21,14 @@
  * rounds, and each ratio's median over the runs with its min and max.
  *
  * Usage: vtkshading-bench-pass [--quick] [--runs R] [--frames F] [--shape WxH:TRIS]... [--only K]
+ *   [--draw-back-faces]
  *   --quick: small shapes, 1 run of 2 rounds (the CTest smoke test). Run under xvfb-run -a.
  *   --shape: replaces the default shapes, e.g. --shape 1920x1080:1000000 (TRIS picks the
  *   sphere resolution: ~1 M -> 1000 x 500, else t x (t/2 + 1), about t^2 triangles).
  *   --only K: renders configuration K (0..6, in the table's order) alone for F frames, no
  *   ratios: for a profiler (perf record).
+ *   --draw-back-faces: the pass with SkipHiddenBackFaces off (what the shaders alone give).
+ * The table also prints, per pass configuration, the back faces its last frame did not draw.
  */
 #include "vtkBlinnPhongPass.h"
 #include "vtkShadingDisplay.h"
@@ -155,6 +158,8 @@ struct View
   vtkSmartPointer<vtkBlinnPhongPass> Pass; // null for stock VTK
 };
 
+bool SkipBackFaces = true; // --draw-back-faces: false
+
 View MakeView(vtkPolyData* mesh, int width, int height, const Config& c)
 {
   vtkNew<vtkPolyDataMapper> mapper;
@@ -205,6 +210,7 @@ View MakeView(vtkPolyData* mesh, int width, int height, const Config& c)
     // Same falloff as stock VTK: 1/(c0 + c1 r + c2 r^2).
     v.Pass->SetFalloffToVTKAttenuation();
     v.Pass->SetFrequency(c.Frequency);
+    v.Pass->SetSkipHiddenBackFaces(SkipBackFaces);
     renderer->SetPass(v.Pass);
   }
   v.Window = vtkSmartPointer<vtkRenderWindow>::New();
@@ -261,6 +267,16 @@ bool Report(std::vector<View>& views, const std::vector<std::vector<double>>& al
     }
     rewrites += views[k].Pass ? views[k].Pass->GetNumberOfShaderBuilds() : 0;
   }
+  std::printf("\nback faces not drawn in the last frame:");
+  for (size_t k = 0; k < views.size(); ++k)
+  {
+    if (views[k].Pass)
+    {
+      std::printf(" %s %lld;", kConfigs[k].Name.c_str(),
+        static_cast<long long>(views[k].Pass->GetNumberOfSkippedBackFacesLastFrame()));
+    }
+  }
+  std::printf("\n");
   std::printf("\n| %-32s | %8s | %8s | %8s | %7s |\n", "ratio (per run: median/median)", "median",
     "min", "max", "target");
   std::printf("|%s|%s|%s|%s|%s|\n", std::string(34, '-').c_str(), std::string(10, '-').c_str(),
@@ -402,6 +418,10 @@ int main(int argc, char* argv[])
         return 2;
       }
     }
+    else if (!std::strcmp(argv[i], "--draw-back-faces"))
+    {
+      SkipBackFaces = false;
+    }
     else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
     {
       runs = std::max(1, std::atoi(argv[++i]));
@@ -415,7 +435,8 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--quick] [--runs R] [--frames F] [--shape WxH:TRIANGLES]... [--only K]\n",
+        "usage: %s [--quick] [--runs R] [--frames F] [--shape WxH:TRIANGLES]... [--only K] "
+        "[--draw-back-faces]\n",
         argv[0]);
       return 2;
     }
@@ -440,8 +461,8 @@ int main(int argc, char* argv[])
   std::printf("vtkshading-bench-pass\n");
   std::printf("CPU: %s\n", vtkShadingExamples::CPUModel().c_str());
   std::printf("offscreen windows, no MSAA; %d runs x %d interleaved rounds per shape, 3 warm-up "
-              "frames; frame = Render() + WaitForCompletion() (glFinish)\n",
-    runs, frames);
+              "frames; frame = Render() + WaitForCompletion() (glFinish); hidden back faces %s\n",
+    runs, frames, SkipBackFaces ? "skipped" : "drawn (--draw-back-faces)");
   bool ok = true, printedRenderer = false;
   for (const Shape& shape : shapes)
   {
