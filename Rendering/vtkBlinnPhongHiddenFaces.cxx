@@ -48,7 +48,8 @@ bool Qualifies(vtkShaderProgram* program, vtkOpenGLPolyDataMapper* pdm, vtkProp*
   vtkCamera* cam = ren ? ren->GetActiveCamera() : nullptr;
   vtkPolyData* input = pdm->GetInput();
   vtkOpenGLVertexBufferObject* vbo = vtkBlinnPhongMapperAccess::VBO(pdm, "vertexMC");
-  if (!actor || !cam || !input || !vbo || !ren->GetRenderWindow() ||
+  // (A hardware selector reads cell ids from gl_PrimitiveID: the mapper's own numbering.)
+  if (!actor || !cam || !input || !vbo || !ren->GetRenderWindow() || ren->GetSelector() ||
     std::strcmp(pdm->GetClassName(), "vtkOpenGLPolyDataMapper") != 0 ||
     vtkBlinnPhongMapperAccess::DrawingVerticesOrSelection(pdm) ||
     vtkBlinnPhongMapperAccess::CellData(pdm) || pdm->GetNumberOfClippingPlanes() > 0 ||

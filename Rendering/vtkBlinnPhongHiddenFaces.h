@@ -14,7 +14,8 @@
  *
  * A draw qualifies when: the mapper is a plain vtkOpenGLPolyDataMapper drawing its triangles
  * (not strips, vertices or a selection), without cell colours or normals (read by primitive
- * id) or clipping planes; the actor is opaque, drawn as a surface, without front-face culling;
+ * id) or clipping planes, and no hardware selector is rendering (it reads cell ids by primitive
+ * id); the actor is opaque, drawn as a surface, without front-face culling;
  * the camera is a perspective one (not off-axis, not stereo) whose eye is outside the mesh's
  * box; the program reads no per-triangle visibility (Face with rays); and the mesh is closed,
  * coherently oriented and star-shaped (HiddenFaces::Build). The analysis runs once per mapper

@@ -7,7 +7,6 @@
 // skip nothing.
 #include "vtkBlinnPhongPassTestScene.h"
 
-#include "vtkClipPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkPlane.h"
 #include "vtkSphereSource.h"
