@@ -267,16 +267,16 @@ public:
    * coherently oriented and star-shaped around a point inside it (a sphere, a box, a convex
    * body), seen by a perspective camera from outside its box, hides each of its triangles that
    * faces away from the eye behind one that faces it: the depth test would reject them. Its
-   * stock vtkOpenGLPolyDataMapper then draws only the others (those facing away by more than
-   * 1e-3 of their distance are skipped; nearly edge-on ones stay), so the rasterizer sets up and
-   * shades about half the triangles, and the images do not change (tested pixel for pixel at
-   * every frequency). The mapper's index buffer gets its own indices back after each frame. The
-   * analysis (closedness, orientation, star shape) runs once per mapper build, from the second
-   * frame that draws it, and the selection only when the eye moves relative to the mesh.
-   * Opaque actors drawn as surfaces only; not with clipping planes, cell colours or normals,
-   * front-face culling, parallel, off-axis or stereo cameras, or Face with rays.
-   * NumberOfSkippedBackFacesLastFrame counts the triangles not drawn; NumberOfBackFaceAnalyses
-   * the analyses.
+   * stock vtkOpenGLPolyDataMapper then draws only the others (skipped are those facing away by
+   * more than 1e-3 of their distance all of whose neighbours do too; nearly edge-on ones and the
+   * ring at the silhouette stay), so the rasterizer sets up and shades about half the triangles,
+   * and the images do not change (tested pixel for pixel at every frequency). The mapper's index
+   * buffer gets its own indices back after each frame. The analysis (closedness, orientation, star
+   * shape) runs once per mapper build, from the second frame that draws it, and the selection only
+   * when the eye moves relative to the mesh. Opaque actors drawn as surfaces only; not with
+   * clipping planes, cell colours or normals, front-face culling, parallel, off-axis or stereo
+   * cameras, a hardware selector, or Face with rays. NumberOfSkippedBackFacesLastFrame counts the
+   * triangles not drawn; NumberOfBackFaceAnalyses the analyses.
    */
   vtkSetMacro(SkipHiddenBackFaces, vtkTypeBool);
   vtkGetMacro(SkipHiddenBackFaces, vtkTypeBool);
