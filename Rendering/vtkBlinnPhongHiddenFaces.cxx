@@ -32,7 +32,8 @@ struct vtkBlinnPhongHiddenFaces::Entry
   vtkShadingCore::HiddenFaces Faces;
   bool HaveVisible = false;
   glm::dvec3 Eye{ 0.0 };
-  std::vector<uint32_t> Visible; // for Eye
+  bool KeepIds = false;
+  std::vector<uint32_t> Visible; // for Eye and KeepIds
   size_t Hidden = 0;
   bool InBuffer = false;  // the IBO's front holds Visible
   size_t Overwritten = 0; // indices of the IBO's front that are not the mapper's
@@ -41,8 +42,7 @@ struct vtkBlinnPhongHiddenFaces::Entry
 namespace
 {
 // The eye in the mesh's coordinates, when the draw qualifies (see the header).
-bool Qualifies(vtkShaderProgram* program, vtkOpenGLPolyDataMapper* pdm, vtkProp* prop,
-  vtkRenderer* ren, glm::dvec3& eye)
+bool Qualifies(vtkOpenGLPolyDataMapper* pdm, vtkProp* prop, vtkRenderer* ren, glm::dvec3& eye)
 {
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   vtkCamera* cam = ren ? ren->GetActiveCamera() : nullptr;
@@ -52,8 +52,7 @@ bool Qualifies(vtkShaderProgram* program, vtkOpenGLPolyDataMapper* pdm, vtkProp*
   if (!actor || !cam || !input || !vbo || !ren->GetRenderWindow() || ren->GetSelector() ||
     std::strcmp(pdm->GetClassName(), "vtkOpenGLPolyDataMapper") != 0 ||
     vtkBlinnPhongMapperAccess::DrawingVerticesOrSelection(pdm) ||
-    vtkBlinnPhongMapperAccess::CellData(pdm) || pdm->GetNumberOfClippingPlanes() > 0 ||
-    program->IsUniformUsed("bpVisPrimitiveOffset") ||
+    pdm->GetNumberOfClippingPlanes() > 0 ||
     input->GetNumberOfPoints() != static_cast<vtkIdType>(vbo->GetNumberOfTuples()) ||
     actor->IsRenderingTranslucentPolygonalGeometry() || actor->HasTranslucentPolygonalGeometry() ||
     actor->GetProperty()->GetRepresentation() != VTK_SURFACE ||
@@ -148,7 +147,7 @@ void vtkBlinnPhongHiddenFaces::Apply(vtkShaderProgram* program, vtkAbstractMappe
     e->Mapper = pdm;
   }
   glm::dvec3 eye;
-  if (!enabled || !Qualifies(program, pdm, prop, renderer, eye))
+  if (!enabled || !Qualifies(pdm, prop, renderer, eye))
   {
     if (e)
     {
@@ -192,10 +191,15 @@ void vtkBlinnPhongHiddenFaces::Apply(vtkShaderProgram* program, vtkAbstractMappe
     this->Restore(*e);
     return;
   }
-  if (!e->HaveVisible || eye != e->Eye)
+  // A draw that reads per-triangle data by gl_PrimitiveID (the visibility of Face with rays,
+  // VTK's cell colours and normals) keeps every triangle's place: skipped ones become degenerate.
+  const bool keepIds =
+    program->IsUniformUsed("bpVisPrimitiveOffset") || vtkBlinnPhongMapperAccess::CellData(pdm);
+  if (!e->HaveVisible || eye != e->Eye || keepIds != e->KeepIds)
   {
-    e->Hidden = e->Faces.Select(eye, side, e->Indices, e->Visible);
+    e->Hidden = e->Faces.Select(eye, side, e->Indices, e->Visible, keepIds);
     e->Eye = eye;
+    e->KeepIds = keepIds;
     e->HaveVisible = true;
     e->InBuffer = false;
   }

@@ -13,14 +13,15 @@
  * are read back from the buffer itself, the triangles the mapper draws.
  *
  * A draw qualifies when: the mapper is a plain vtkOpenGLPolyDataMapper drawing its triangles
- * (not strips, vertices or a selection), without cell colours or normals (read by primitive
- * id) or clipping planes, and no hardware selector is rendering (it reads cell ids by primitive
- * id); the actor is opaque, drawn as a surface, without front-face culling;
- * the camera is a perspective one (not off-axis, not stereo) whose eye is outside the mesh's
- * box; the program reads no per-triangle visibility (Face with rays); and the mesh is closed,
- * coherently oriented and star-shaped (HiddenFaces::Build). The analysis runs once per mapper
- * build, at the second frame that draws the same build: a mesh that changes every frame is
- * never analysed. Selection is redone only when the eye (in the mesh's coordinates) moves.
+ * (not strips, vertices or a selection), without clipping planes, and no hardware selector is
+ * rendering (it reads cell ids by primitive id); the actor is opaque, drawn as a surface,
+ * without front-face culling; the camera is a perspective one (not off-axis, not stereo) whose
+ * eye is outside the mesh's box; and the mesh is closed, coherently oriented and star-shaped
+ * (HiddenFaces::Build). A draw that reads per-triangle data by gl_PrimitiveID (Face with rays
+ * reads its visibility so, VTK its cell colours and normals) keeps every triangle's place: the
+ * skipped ones are written as degenerate triangles (no fragment), not removed. The analysis runs
+ * once per mapper build, at the second frame that draws the same build: a mesh that changes every
+ * frame is never analysed. Selection is redone only when the eye (in the mesh's coordinates) moves.
  *
  * Private to vtkBlinnPhongPass (not installed).
  */

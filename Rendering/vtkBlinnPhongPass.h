@@ -273,10 +273,11 @@ public:
    * and the images do not change (tested pixel for pixel at every frequency). The mapper's index
    * buffer gets its own indices back after each frame. The analysis (closedness, orientation, star
    * shape) runs once per mapper build, from the second frame that draws it, and the selection only
-   * when the eye moves relative to the mesh. Opaque actors drawn as surfaces only; not with
-   * clipping planes, cell colours or normals, front-face culling, parallel, off-axis or stereo
-   * cameras, a hardware selector, or Face with rays. NumberOfSkippedBackFacesLastFrame counts the
-   * triangles not drawn; NumberOfBackFaceAnalyses the analyses.
+   * when the eye moves relative to the mesh. Where triangles are read by gl_PrimitiveID (Face
+   * with rays, cell colours or normals) the skipped ones are drawn degenerate instead. Opaque
+   * actors drawn as surfaces only; not with clipping planes, front-face culling, parallel,
+   * off-axis or stereo cameras, or a hardware selector. NumberOfSkippedBackFacesLastFrame counts
+   * the triangles not drawn; NumberOfBackFaceAnalyses the analyses.
    */
   vtkSetMacro(SkipHiddenBackFaces, vtkTypeBool);
   vtkGetMacro(SkipHiddenBackFaces, vtkTypeBool);

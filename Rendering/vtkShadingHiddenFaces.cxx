@@ -41,7 +41,7 @@ bool HiddenFaces::Build(
 }
 
 size_t HiddenFaces::Select(const glm::dvec3& eye, int side, const std::vector<uint32_t>& indices,
-  std::vector<uint32_t>& visible)
+  std::vector<uint32_t>& visible, bool keepIds)
 {
   visible.clear();
   const size_t n = this->Planes.size();
@@ -77,20 +77,21 @@ size_t HiddenFaces::Select(const glm::dvec3& eye, int side, const std::vector<ui
     }
   }
   visible.resize(3 * n);
-  size_t kept = 0;
+  size_t kept = 0, skipped = 0;
   for (size_t t = 0; t < n; ++t)
   {
     const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-    visible[kept] = a;
-    visible[kept + 1] = b;
-    visible[kept + 2] = c;
     const bool skip = this->Away[t] &&
       !(this->NearFront[this->Same[a]] | this->NearFront[this->Same[b]] |
         this->NearFront[this->Same[c]]);
-    kept += skip ? 0 : 3; // written always, kept only when it may be seen
+    visible[kept] = a;
+    visible[kept + 1] = skip && keepIds ? a : b;
+    visible[kept + 2] = skip && keepIds ? a : c;
+    kept += skip && !keepIds ? 0 : 3; // written always, kept only when it may be seen
+    skipped += skip ? 1 : 0;
   }
   visible.resize(kept);
-  return n - kept / 3;
+  return skipped;
 }
 
 } // namespace vtkShadingCore

@@ -68,9 +68,11 @@ public:
   int Side(const glm::dvec3& eye) const { return this->Usable() ? Side(this->Ball, eye) : 0; }
 
   /// The triangles (three indices each, as Build's) that `eye` may see, in order, into
-  /// `visible`; returns how many were skipped. Needs side = Side(eye) != 0.
+  /// `visible`; returns how many were skipped. Needs side = Side(eye) != 0. With `keepIds`
+  /// every triangle keeps its place and a skipped one becomes degenerate (its first corner
+  /// three times: no fragment), for draws that number their triangles (gl_PrimitiveID).
   size_t Select(const glm::dvec3& eye, int side, const std::vector<uint32_t>& indices,
-    std::vector<uint32_t>& visible);
+    std::vector<uint32_t>& visible, bool keepIds = false);
 
   size_t GetNumberOfTriangles() const { return this->Planes.size(); }
   size_t GetMemory() const

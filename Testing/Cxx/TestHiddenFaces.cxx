@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkShadingHiddenFaces.h: from random eyes outside a closed star-shaped mesh, every skipped
 // triangle faces away from the eye by more than the margin (the exact test in double), and so
-// does every triangle around its corners; the drawn ones keep their order; about half are
+// does every triangle around its corners; the drawn ones keep their order (or, keeping places,
+// the skipped ones become degenerate where they were); about half are
 // skipped; eyes inside the box, open, turned or non-star meshes skip nothing; huge coordinates
 // change no decision.
 #include "vtkShadingCoreTestMeshes.h"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <map>
@@ -40,6 +42,24 @@ size_t Check(const ReferenceMesh& m, HiddenFaces& faces, const dvec3& eye)
   EXPECT_NE(side, 0);
   const size_t skipped = faces.Select(eye, side, indices, visible);
   EXPECT_EQ(visible.size() + 3 * skipped, indices.size());
+  // Keeping the triangles' places: the same ones skipped, each made degenerate where it was.
+  std::vector<uint32_t> inPlace, kept;
+  EXPECT_EQ(faces.Select(eye, side, indices, inPlace, true), skipped);
+  EXPECT_EQ(inPlace.size(), indices.size());
+  size_t degenerate = 0;
+  for (size_t k = 0; k + 2 < inPlace.size(); k += 3)
+  {
+    if (inPlace[k] == inPlace[k + 1] && inPlace[k] == inPlace[k + 2])
+    {
+      ++degenerate;
+      EXPECT_EQ(inPlace[k], indices[k]);
+      continue;
+    }
+    EXPECT_TRUE(std::equal(&inPlace[k], &inPlace[k] + 3, &indices[k]));
+    kept.insert(kept.end(), { inPlace[k], inPlace[k + 1], inPlace[k + 2] });
+  }
+  EXPECT_EQ(degenerate, skipped);
+  EXPECT_EQ(kept, visible);
   // The drawn ones in their order, as a subsequence of the triangles.
   std::vector<bool> drawn(m.Triangles.size(), false);
   size_t next = 0;

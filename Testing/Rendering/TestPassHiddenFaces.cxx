@@ -7,9 +7,11 @@
 // skip nothing.
 #include "vtkBlinnPhongPassTestScene.h"
 
+#include "vtkCellData.h"
 #include "vtkCubeSource.h"
 #include "vtkPlane.h"
 #include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVertexNormals.h"
 
 #include <gtest/gtest.h>
@@ -265,30 +267,50 @@ TEST(HiddenFaces, DrawsThatDoNotQualifySkipNothing)
   }
 }
 
-// With shadows, Vertex and Fragment skip (their visibility is per vertex and per pixel); Face
-// reads its visibility by triangle and draws them all. The images are the same either way.
-TEST(HiddenFaces, ShadowsAtEveryFrequency)
+// With shadows every frequency skips: Vertex and Fragment read their visibility per vertex and
+// per pixel; Face reads it by gl_PrimitiveID, so its skipped triangles stay in place,
+// degenerate. Cell colours (read by gl_PrimitiveID too) are skipped in place as well. The
+// images are the same either way.
+TEST(HiddenFaces, ShadowsAndCellColoursAtEveryFrequency)
 {
-  for (int f : { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
+  for (int cells = 0; cells < 2; ++cells)
   {
-    HiddenScene h(Sphere(60, 31, true), 120);
-    vtkSmartPointer<vtkActor> ground = MakeActor(Sphere(24, 13, false));
-    ground->SetPosition(0.9, -0.6, -1.2);
-    h.S.Renderer->AddActor(ground);
-    h.S.Renderer->UseShadowsOn();
-    h.S.Pass->SetFrequency(f);
-    h.S.LookAt(glm::dvec3(1.0, 1.5, 4.5), glm::dvec3(0.0));
-    vtkIdType skipped = 0;
-    h.Compare(vtkBlinnPhongPass::GetFrequencyAsString(f), skipped);
-    EXPECT_NE(std::string(h.S.Pass->GetShaderVariantKey()).find(" shadows"), std::string::npos);
-    EXPECT_EQ(h.S.Pass->GetNumberOfBVHBuilds(), 1);
-    if (f == vtkBlinnPhongPass::FACE)
+    for (int f :
+      { vtkBlinnPhongPass::FACE, vtkBlinnPhongPass::VERTEX, vtkBlinnPhongPass::FRAGMENT })
     {
-      EXPECT_EQ(skipped, 0);
-    }
-    else
-    {
-      EXPECT_GT(skipped, 1000);
+      vtkSmartPointer<vtkPolyData> pd = Sphere(60, 31, true);
+      if (cells)
+      {
+        vtkNew<vtkUnsignedCharArray> colours;
+        colours->SetNumberOfComponents(3);
+        colours->SetName("cell colours");
+        for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+        {
+          colours->InsertNextTuple3(50 + (c * 37) % 200, 80 + (c * 11) % 170, 200 - (c % 150));
+        }
+        pd->GetCellData()->SetScalars(colours);
+      }
+      HiddenScene h(pd, 120);
+      if (cells)
+      {
+        h.Actor->GetMapper()->ScalarVisibilityOn();
+        h.Actor->GetMapper()->SetScalarModeToUseCellData();
+      }
+      vtkSmartPointer<vtkActor> ground = MakeActor(Sphere(24, 13, false));
+      ground->SetPosition(0.9, -0.6, -1.2);
+      h.S.Renderer->AddActor(ground);
+      h.S.Renderer->SetUseShadows(!cells);
+      h.S.Pass->SetFrequency(f);
+      h.S.LookAt(glm::dvec3(1.0, 1.5, 4.5), glm::dvec3(0.0));
+      vtkIdType skipped = 0;
+      const std::string what = std::string(cells ? "cell colours, " : "shadows, ") +
+        vtkBlinnPhongPass::GetFrequencyAsString(f);
+      h.Compare(what, skipped);
+      EXPECT_EQ(std::string(h.S.Pass->GetShaderVariantKey()).find(" shadows") != std::string::npos,
+        cells == 0)
+        << what;
+      EXPECT_EQ(h.S.Pass->GetNumberOfBVHBuilds(), cells ? 0 : 1) << what;
+      EXPECT_GT(skipped, 1000) << what;
     }
   }
 }
