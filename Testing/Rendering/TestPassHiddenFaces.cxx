@@ -52,6 +52,20 @@ vtkSmartPointer<vtkPolyData> Box()
   return tri->GetOutput();
 }
 
+// The pixels of columns [i0, i1) whose RGBA differ between two images of the same size.
+long DifferingPixels(const Image& a, const Image& b, int i0, int i1)
+{
+  long differ = 0;
+  for (int j = 0; j < a.H; ++j)
+  {
+    for (int i = i0; i < i1; ++i)
+    {
+      differ += std::equal(a.At(i, j), a.At(i, j) + 4, b.At(i, j)) ? 0 : 1;
+    }
+  }
+  return differ;
+}
+
 struct HiddenScene
 {
   Scene S;
@@ -79,12 +93,7 @@ struct HiddenScene
     this->S.Render();
     const Image some = this->S.Render();
     skipped = this->S.Pass->GetNumberOfSkippedBackFacesLastFrame();
-    long differ = 0;
-    for (size_t k = 0; k < all.RGBA.size(); k += 4)
-    {
-      differ += std::equal(&all.RGBA[k], &all.RGBA[k] + 4, &some.RGBA[k]) ? 0 : 1;
-    }
-    EXPECT_EQ(differ, 0) << what << ": pixels differ";
+    EXPECT_EQ(DifferingPixels(all, some, 0, all.W), 0) << what << ": pixels differ";
   }
 };
 }
@@ -207,16 +216,8 @@ TEST(HiddenFaces, MapperIndicesRestoredAfterEachFrame)
     }
     EXPECT_GT(h.S.Pass->GetNumberOfSkippedBackFacesLastFrame(), 0) << own;
   }
-  long differ = 0;
-  for (int j = 0; j < 96; ++j)
-  {
-    for (int i = 96; i < 192; ++i)
-    {
-      differ += std::equal(right[0].At(i, j), right[0].At(i, j) + 4, right[1].At(i, j)) ? 0 : 1;
-    }
-  }
-  EXPECT_EQ(differ, 0);
-  EXPECT_FALSE(right[0].IsBackground(144, 48)); // the sphere's inside is drawn
+  EXPECT_EQ(DifferingPixels(right[0], right[1], 96, 192), 0); // the stock renderer's half
+  EXPECT_FALSE(right[0].IsBackground(144, 48));               // the sphere's inside is drawn
 }
 
 TEST(HiddenFaces, DrawsThatDoNotQualifySkipNothing)
