@@ -18,7 +18,8 @@ vtk_module_add_module(vtkShading::Filters
     vtkVertexNormalsTopology.cxx
   PRIVATE_HEADERS
     vtkShadingNormalsCore.h
-    vtkShadingNormalsCoreSSE.h
+    vtkShadingNormalsCoreBatch.txx
+    vtkShadingNormalsCoreSIMD.h
     vtkVertexNormalsAccumulate.h
     vtkVertexNormalsCellNormals.h
     vtkVertexNormalsPoints.h

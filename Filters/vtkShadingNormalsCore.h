@@ -71,7 +71,7 @@ inline const char* NormalWeightingName(NormalWeighting w)
   return "Unknown";
 }
 
-/// pi in double and in float (the angle weights and their SSE kernel).
+/// pi in double and in float (the angle weights and their SIMD kernels).
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kPiF = 3.14159265358979324f;
 /// sin(angle) below which a face is recomputed in double precision (float error ~ eps/sin).
@@ -452,7 +452,7 @@ inline bool PolygonCorners(int n, RelFn rel, float scale, EmitFn emit)
  * the contributions. Returns false (and writes the fallback) when there is no usable direction:
  * no contributions, or a sum whose largest component is below kCancel times l1sum (faces that
  * cancel). The sum is pre-scaled by its largest component (after an exact 2^64 boost for tiny
- * sums), so neither huge nor denormal sums overflow or underflow. FinalizeNormals4 is the SSE
+ * sums), so neither huge nor denormal sums overflow or underflow. FinalizeBatch is the SIMD
  * twin and gives the same bits.
  */
 VTKSHADING_HOT bool FinalizeNormal(
@@ -487,7 +487,7 @@ VTKSHADING_HOT bool FinalizeNormal(
 
 } // namespace vtkShadingCore
 
-// The SSE2 twins of the kernels above (same bits), where the compiler targets SSE2.
-#include "vtkShadingNormalsCoreSSE.h" // IWYU pragma: export
+// The SIMD twins of the kernels above (same bits): SSE2, and AVX where the CPU has it.
+#include "vtkShadingNormalsCoreSIMD.h" // IWYU pragma: export
 
 #endif

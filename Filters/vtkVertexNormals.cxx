@@ -144,6 +144,12 @@ const char* vtkVertexNormals::GetWeightingAsString()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkVertexNormals::GetKernelInstructionSet()
+{
+  return vtkVertexNormalsPrivate::KernelInstructionSet();
+}
+
+//------------------------------------------------------------------------------
 void vtkVertexNormals::SetFallbackNormal(double x, double y, double z)
 {
   const double len = std::sqrt(x * x + y * y + z * z);
@@ -294,4 +300,5 @@ void vtkVertexNormals::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFallbackNormals: " << this->NumberOfFallbackNormals << "\n";
   os << indent << "NumberOfDegenerateCells: " << this->NumberOfDegenerateCells << "\n";
   os << indent << "NumberOfTopologyBuilds: " << this->NumberOfTopologyBuilds << "\n";
+  os << indent << "KernelInstructionSet: " << vtkVertexNormals::GetKernelInstructionSet() << "\n";
 }

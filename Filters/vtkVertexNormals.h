@@ -113,6 +113,14 @@ public:
   vtkGetMacro(NumberOfTopologyBuilds, vtkIdType);
   ///@}
 
+  /**
+   * The instruction set of the kernels that float points take in this process: "AVX" (eight
+   * triangles or sums per step) where the CPU has it, otherwise "SSE2", or "scalar" in a build
+   * without SIMD. Double points take the scalar kernels. Every set gives the same bits. The
+   * environment variable VTKSHADING_NORMALS_SIMD=sse2 keeps to SSE2.
+   */
+  static const char* GetKernelInstructionSet();
+
 protected:
   vtkVertexNormals();
   ~vtkVertexNormals() override;

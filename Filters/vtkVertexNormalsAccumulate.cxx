@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <type_traits>
 #include <vector>
 
@@ -21,6 +23,18 @@ namespace
 using namespace vtkVertexNormalsPrivate;
 using vtkShadingCore::NormalWeighting;
 using vtkShadingCore::Vec3;
+
+// The eight-lane kernels where the CPU has AVX, unless VTKSHADING_NORMALS_SIMD=sse2 asks for
+// the baseline (the tests run both).
+bool UseAVXKernels()
+{
+#if VTKSHADING_CORE_AVX
+  const char* want = std::getenv("VTKSHADING_NORMALS_SIMD");
+  return vtkShadingCore::HasAVX() && !(want && std::strcmp(want, "sse2") == 0);
+#else
+  return false;
+#endif
+}
 
 inline bool InBlock(vtkIdType id, vtkIdType b0, vtkIdType bn)
 {
@@ -34,15 +48,6 @@ inline void Add(Accumulator& a, const vtkShadingCore::Corner& c)
   a.Z += c.z;
   a.L1 += c.l1;
 }
-
-#if VTKSHADING_CORE_SSE2
-// (x, y, z, l1) of a corner added to an accumulator, in double.
-inline void AddCorner(double* q, __m128 c)
-{
-  _mm_store_pd(q, _mm_add_pd(_mm_load_pd(q), _mm_cvtps_pd(c)));
-  _mm_store_pd(q + 2, _mm_add_pd(_mm_load_pd(q + 2), _mm_cvtps_pd(_mm_movehl_ps(c, c))));
-}
-#endif
 
 // The sums of the points one block owns, [Begin, Begin + Size): Acc[i] belongs to point
 // Begin + i, and Acc[Size] is a sink slot that takes the corners of other points (never read).
@@ -61,6 +66,7 @@ struct TriangleRange
   vtkIdType Begin;
   vtkIdType End;
   bool SafeLoads; // no triangle uses the last point
+  bool Interior;  // every corner is a point of the block, and none is the last point
 };
 
 // The ids of one triangle's corners and whether each is a point of the block.
@@ -78,35 +84,32 @@ VTKSHADING_HOT CornerIds LocateCorners(const TIdT* tri, vtkIdType b0, vtkIdType 
 }
 
 // Turns the n sums of a block into unit normals (or the fallback). Returns the fallbacks.
-VTKSHADING_HOT vtkIdType FinalizeBlock(
-  const Accumulator* acc, vtkIdType n, const float fallback[3], float* out)
+vtkIdType FinalizeBlock(
+  const Accumulator* acc, vtkIdType n, const float fallback[3], float* out, bool avx)
 {
-  vtkIdType fallbacks = 0;
-  vtkIdType i = 0;
-#if VTKSHADING_CORE_SSE2
-  for (; i + 4 <= n; i += 4)
+  const double* sums = &acc->X;
+#if VTKSHADING_CORE_AVX
+  if (avx)
   {
-    alignas(16) float sums[16];
-    for (int k = 0; k < 4; ++k)
-    {
-      sums[4 * k] = static_cast<float>(acc[i + k].X);
-      sums[4 * k + 1] = static_cast<float>(acc[i + k].Y);
-      sums[4 * k + 2] = static_cast<float>(acc[i + k].Z);
-      sums[4 * k + 3] = static_cast<float>(acc[i + k].L1);
-    }
-    fallbacks += vtkShadingCore::sse::FinalizeNormals4(sums, fallback, out + 3 * i);
+    return vtkShadingCore::avx::FinalizeSums(sums, n, fallback, out);
   }
 #endif
-  for (; i < n; ++i)
+#if VTKSHADING_CORE_SSE2
+  (void)avx;
+  return vtkShadingCore::sse::FinalizeSums(sums, n, fallback, out);
+#else
+  (void)avx;
+  vtkIdType fallbacks = 0;
+  for (vtkIdType i = 0; i < n; ++i)
   {
     const float sum[3] = { static_cast<float>(acc[i].X), static_cast<float>(acc[i].Y),
       static_cast<float>(acc[i].Z) };
-    if (!vtkShadingCore::FinalizeNormal(sum, static_cast<float>(acc[i].L1), fallback, out + 3 * i))
-    {
-      ++fallbacks;
-    }
+    fallbacks +=
+      vtkShadingCore::FinalizeNormal(sum, static_cast<float>(acc[i].L1), fallback, out + 3 * i) ? 0
+                                                                                                : 1;
   }
   return fallbacks;
+#endif
 }
 
 // The per-block work: accumulate every contribution to points of the block, in cell order,
@@ -116,7 +119,9 @@ struct BlockWorker
 {
   const PT* Pts;
   vtkIdType LastPoint;
+  alignas(16) float LastRow[4]; // the last point's coordinates (float points) and a 0
   bool PoorLocality;
+  bool UseAVX; // the eight-lane kernels
   CellsView<IdT> Polys;
   const vtkIdType* StripTris;
   const std::vector<Chunk>* Chunks;
@@ -140,117 +145,44 @@ struct BlockWorker
   __m128 Load(vtkIdType i) const
   {
     const float* p = reinterpret_cast<const float*>(this->Pts) + 3 * i;
-    return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_set_ps(0.0f, p[2], p[1], p[0]);
+    return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_loadu_ps(this->LastRow);
   }
 
-  // Prefetch distance (triangles) when point ids jump around memory (poor locality).
-  static constexpr vtkIdType kPrefetch = 12;
-
-  // Random point ids: fetch the points and accumulators of a later triangle now, so the cache
-  // misses overlap instead of queueing (prefetches of foreign addresses are harmless).
-  template <typename TIdT>
-  VTKSHADING_HOT void PrefetchTriangle(
-    const TIdT* far, vtkIdType b0, vtkIdType bn, const double* a) const
-  {
-    const float* pts = reinterpret_cast<const float*>(this->Pts);
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType id = far[k];
-      _mm_prefetch(reinterpret_cast<const char*>(pts + 3 * id), _MM_HINT_T0);
-      if (InBlock(id, b0, bn))
-      {
-        _mm_prefetch(reinterpret_cast<const char*>(a + 4 * (id - b0)), _MM_HINT_T0);
-      }
-    }
-  }
-
-  // The corners of up to four triangles (sse::TriangleCorners4), added to their targets.
-  void Corners4(const __m128 p[4][3], double* const q[4][3], const bool first[4], int n,
-    vtkIdType& degenerate) const
-  {
-    vtkShadingCore::sse::TriangleCorners4<W>(p, n, this->Scale,
-      [&](int i, const __m128* c)
-      {
-        if (!c)
-        {
-          degenerate += first[i] ? 1 : 0;
-          return;
-        }
-        AddCorner(q[i][0], c[0]);
-        AddCorner(q[i][1], c[1]);
-        AddCorner(q[i][2], c[2]);
-      });
-  }
-
-  // TrianglesSSE for Angle: four triangles at a time (Corners4), since the arctangents' latency
-  // dominates. The other weightings are faster one at a time (measured: batching them cost
-  // Area, Uniform and Max 10 to 15 %).
-  template <bool Prefetch, typename TIdT>
-  void TrianglesAngle4(
-    const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
-  {
-    const TIdT* conn = tris.Conn;
-    const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
-    const bool safeLoads = tris.SafeLoads;
-    double* a = reinterpret_cast<double*>(block.Acc);
-    const float* pts = reinterpret_cast<const float*>(this->Pts);
-    // The triangles waiting for Corners4.
-    __m128 batch[4][3];
-    double* targets[4][3];
-    bool first[4];
-    int pending = 0;
-    for (vtkIdType t = c0; t < c1; ++t)
-    {
-      const TIdT* tri = conn + 3 * t;
-      if (Prefetch && t + kPrefetch < c1)
-      {
-        this->PrefetchTriangle(tri + 3 * kPrefetch, b0, bn, a);
-      }
-      const CornerIds v = LocateCorners(tri, b0, bn);
-      if (!(v.In[0] | v.In[1] | v.In[2]))
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        batch[pending][k] = safeLoads ? _mm_loadu_ps(pts + 3 * v.Id[k]) : this->Load(v.Id[k]);
-        // Corners outside the block go to the sink slot at index bn (never read): no branches.
-        targets[pending][k] = a + 4 * (v.In[k] ? v.Id[k] - b0 : bn);
-      }
-      first[pending] = v.In[0];
-      if (++pending == 4)
-      {
-        this->Corners4(batch, targets, first, pending, degenerate);
-        pending = 0;
-      }
-    }
-    if (pending > 0)
-    {
-      this->Corners4(batch, targets, first, pending, degenerate);
-    }
-  }
-
+  // Float points: AVX's eight triangles per batch where the CPU has it; otherwise SSE2's four
+  // per batch for Angle, whose arctangents' latency dominates, and one at a time for the other
+  // weightings (measured: batching them four at a time cost Area, Uniform and Max 10 to 15 %).
   template <bool Prefetch, typename TIdT>
   void TrianglesSSE(
     const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
   {
+    const float* pts = reinterpret_cast<const float*>(this->Pts);
+    double* a = &block.Acc->X;
+    const vtkShadingCore::BlockTriangles blk{ pts, this->LastRow, this->LastPoint, tris.SafeLoads,
+      block.Begin, block.Size, a, this->Scale };
+#if VTKSHADING_CORE_AVX
+    if (this->UseAVX)
+    {
+      degenerate += vtkShadingCore::avx::AccumulateTriangles<W, Prefetch>(
+        tris.Conn, tris.Begin, tris.End, tris.Interior, blk);
+      return;
+    }
+#endif
     if (W == NormalWeighting::Angle)
     {
-      this->TrianglesAngle4<Prefetch>(tris, block, degenerate);
+      degenerate += vtkShadingCore::sse::AccumulateTriangles<W, Prefetch>(
+        tris.Conn, tris.Begin, tris.End, tris.Interior, blk);
       return;
     }
     const TIdT* conn = tris.Conn;
     const vtkIdType c0 = tris.Begin, c1 = tris.End, b0 = block.Begin, bn = block.Size;
     const bool safeLoads = tris.SafeLoads;
     __m128 c[3];
-    double* a = reinterpret_cast<double*>(block.Acc);
-    const float* pts = reinterpret_cast<const float*>(this->Pts);
     for (vtkIdType t = c0; t < c1; ++t)
     {
       const TIdT* tri = conn + 3 * t;
-      if (Prefetch && t + kPrefetch < c1)
+      if (Prefetch && t + vtkShadingCore::kPrefetchTriangles < c1)
       {
-        this->PrefetchTriangle(tri + 3 * kPrefetch, b0, bn, a);
+        vtkShadingCore::PrefetchTriangle(tri + 3 * vtkShadingCore::kPrefetchTriangles, blk);
       }
       const CornerIds v = LocateCorners(tri, b0, bn);
       if (!(v.In[0] | v.In[1] | v.In[2]))
@@ -266,12 +198,10 @@ struct BlockWorker
         continue;
       }
       // Corners outside the block go to the sink slot at index bn (never read): no branches.
-      double* q0 = a + 4 * (v.In[0] ? v.Id[0] - b0 : bn);
-      double* q1 = a + 4 * (v.In[1] ? v.Id[1] - b0 : bn);
-      double* q2 = a + 4 * (v.In[2] ? v.Id[2] - b0 : bn);
-      AddCorner(q0, c[0]);
-      AddCorner(q1, c[1]);
-      AddCorner(q2, c[2]);
+      using vtkShadingCore::sse::Pack;
+      Pack::AddCorner(a + 4 * (v.In[0] ? v.Id[0] - b0 : bn), c[0]);
+      Pack::AddCorner(a + 4 * (v.In[1] ? v.Id[1] - b0 : bn), c[1]);
+      Pack::AddCorner(a + 4 * (v.In[2] ? v.Id[2] - b0 : bn), c[2]);
     }
   }
 #endif
@@ -349,7 +279,7 @@ struct BlockWorker
       }
       if (n == 3)
       {
-        this->Triangles(TriangleRange<IdT>{ ids, 0, 1, false }, block, degenerate);
+        this->Triangles(TriangleRange<IdT>{ ids, 0, 1, false, false }, block, degenerate);
         continue;
       }
       const Vec3<PT> origin = this->P(ids[0]);
@@ -376,13 +306,15 @@ struct BlockWorker
     for (int k : (*this->BlockChunks)[b])
     {
       const Chunk& ch = (*this->Chunks)[k];
+      // With locality, blocks are the mask's bits: a chunk of one bit lies inside this block.
+      const bool interior = !this->PoorLocality && ch.SafeLoads && (ch.Mask & (ch.Mask - 1)) == 0;
       switch (ch.Kind)
       {
         case PolyTriangles:
           // The chunk's cells are triangles, but the cells before it need not be: its
           // connectivity starts at its first cell's offset, not at 3 x its first cell.
           this->Triangles(TriangleRange<IdT>{ this->Polys.Conn + this->Polys.Offsets[ch.Begin], 0,
-                            ch.End - ch.Begin, ch.SafeLoads },
+                            ch.End - ch.Begin, ch.SafeLoads, interior },
             block, degenerate);
           break;
         case PolyGeneral:
@@ -390,8 +322,8 @@ struct BlockWorker
           break;
         default:
           this->Triangles(
-            TriangleRange<vtkIdType>{ this->StripTris, ch.Begin, ch.End, ch.SafeLoads }, block,
-            degenerate);
+            TriangleRange<vtkIdType>{ this->StripTris, ch.Begin, ch.End, ch.SafeLoads, interior },
+            block, degenerate);
           break;
       }
     }
@@ -415,7 +347,7 @@ struct BlockWorker
       Accumulator* acc = scratch.data();
       std::fill(acc, acc + bn, Accumulator{ 0.f, 0.f, 0.f, 0.f });
       this->AccumulateBlock(b, BlockSums{ b0, bn, acc }, degenerate);
-      fallbacks += FinalizeBlock(acc, bn, this->Fallback, this->Normals + 3 * b0);
+      fallbacks += FinalizeBlock(acc, bn, this->Fallback, this->Normals + 3 * b0, this->UseAVX);
     }
   }
 
@@ -431,6 +363,12 @@ AccumulateCounts RunBlocks(const AccumulateInput& input, const PT* pts, float* n
   worker.Pts = pts;
   worker.LastPoint = static_cast<vtkIdType>(topo.BlockStart.back()) - 1;
   worker.PoorLocality = !topo.GoodLocality;
+  worker.UseAVX = UseAVXKernels();
+  for (int k = 0; k < 4; ++k)
+  {
+    worker.LastRow[k] =
+      k < 3 && worker.LastPoint >= 0 ? static_cast<float>(pts[3 * worker.LastPoint + k]) : 0.0f;
+  }
   if (input.Polys && input.Polys->GetNumberOfCells() > 0)
   {
     worker.Polys = MakeView<IdT>(input.Polys);
@@ -511,6 +449,16 @@ float ContributionScale(const double bounds[6], int weighting)
   // A power of two: scaling is then exact, so a piece of a mesh (other bounds) gets the normals
   // of the whole mesh.
   return std::ldexp(1.0f, std::ilogb(scale));
+}
+
+//------------------------------------------------------------------------------
+const char* KernelInstructionSet()
+{
+  if (UseAVXKernels())
+  {
+    return "AVX";
+  }
+  return VTKSHADING_CORE_SSE2 ? "SSE2" : "scalar";
 }
 
 //------------------------------------------------------------------------------

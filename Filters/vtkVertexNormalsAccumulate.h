@@ -25,7 +25,7 @@ class TopologyCache;
 // Sums in double: the corners are floats of similar magnitude, so their double sum is exact and
 // does not depend on the order of the cells (a piece of a distributed mesh, whose ghost cells
 // come last, gets the serial normals bit for bit).
-struct alignas(16) Accumulator
+struct alignas(32) Accumulator
 {
   double X, Y, Z, L1;
 };
@@ -61,6 +61,10 @@ struct AccumulateCounts
 // The factor applied to Area (1/D^2) and Max (D^2) contributions, D the diagonal of `bounds`,
 // so that sums stay far from float overflow and underflow; 1 for the other weightings.
 float ContributionScale(const double bounds[6], int weighting);
+
+// The instruction set of the float-point kernels this process uses: "AVX", "SSE2" or "scalar"
+// (double points always take the scalar kernels). VTKSHADING_NORMALS_SIMD=sse2 turns AVX off.
+const char* KernelInstructionSet();
 
 // Writes one unit normal per point (3 floats each) to `normals`.
 AccumulateCounts AccumulateNormals(const AccumulateInput& input, float* normals);

@@ -54,6 +54,14 @@ foreach (_test IN LISTS _vtkshading_unit_tests)
   add_test(NAME ${_test} COMMAND ${_test})
   set_tests_properties(${_test} PROPERTIES LABELS "unit")
 endforeach ()
+# The filter's tests again on the SSE2 kernels (the x86-64 baseline); the runs above take AVX
+# where the CPU has it. TestVertexNormals also compares the two bit for bit.
+foreach (_test IN ITEMS TestVertexNormals TestVertexNormalsHardCases TestVertexNormalsThreads
+    TestVertexNormalsPieces)
+  add_test(NAME ${_test}SSE2 COMMAND ${_test})
+  set_tests_properties(${_test}SSE2 PROPERTIES LABELS "unit"
+    ENVIRONMENT "VTKSHADING_NORMALS_SIMD=sse2")
+endforeach ()
 # Concurrent filters and 1..N SMP threads: also run under ThreadSanitizer (label threads).
 set_tests_properties(TestVertexNormalsThreads PROPERTIES LABELS "unit;threads")
 

@@ -327,18 +327,82 @@ TEST(NormalsCore, SSETwinsGiveTheScalarBits)
   EXPECT_GT(precise, 0);
 }
 
-// Four triangles a lane each (sse::TriangleCorners4) give each one's scalar bits, whatever
-// their mix: well-shaped, needles and extreme scales (the precise path), degenerate; batches of
-// 1 to 4.
-TEST(NormalsCore, FourTrianglesAtOnceGiveTheScalarBits)
+namespace
 {
+// The batched kernels of one instruction set, called through plain functions: the kernels are
+// force-inlined and the AVX ones may only be inlined into AVX code.
+struct SSEKernels
+{
+  static constexpr int N = sse::kLanes;
+  static const char* Name() { return "SSE2"; }
+  static bool Available() { return true; }
+  static int Corners(NormalWeighting w, const float* rows[][3], int n, float scale, Corner out[][3])
+  {
+    auto row = [&](int i, int k) { return rows[i][k]; };
+    switch (w)
+    {
+      case NormalWeighting::Uniform:
+        return sse::TriangleCornersBatch<NormalWeighting::Uniform>(row, n, scale, out);
+      case NormalWeighting::Area:
+        return sse::TriangleCornersBatch<NormalWeighting::Area>(row, n, scale, out);
+      case NormalWeighting::Angle:
+        return sse::TriangleCornersBatch<NormalWeighting::Angle>(row, n, scale, out);
+      case NormalWeighting::Max:
+        return sse::TriangleCornersBatch<NormalWeighting::Max>(row, n, scale, out);
+    }
+    return 0;
+  }
+  static int Finalize(const double* acc, const float fb[3], float* out)
+  {
+    return sse::FinalizeBatch(acc, fb, out);
+  }
+};
+#if VTKSHADING_CORE_AVX
+struct AVXKernels
+{
+  static constexpr int N = avx::kLanes;
+  static const char* Name() { return "AVX"; }
+  static bool Available() { return HasAVX(); }
+  __attribute__((target("avx"))) static int Corners(
+    NormalWeighting w, const float* rows[][3], int n, float scale, Corner out[][3])
+  {
+    auto row = [&](int i, int k) { return rows[i][k]; };
+    switch (w)
+    {
+      case NormalWeighting::Uniform:
+        return avx::TriangleCornersBatch<NormalWeighting::Uniform>(row, n, scale, out);
+      case NormalWeighting::Area:
+        return avx::TriangleCornersBatch<NormalWeighting::Area>(row, n, scale, out);
+      case NormalWeighting::Angle:
+        return avx::TriangleCornersBatch<NormalWeighting::Angle>(row, n, scale, out);
+      case NormalWeighting::Max:
+        return avx::TriangleCornersBatch<NormalWeighting::Max>(row, n, scale, out);
+    }
+    return 0;
+  }
+  __attribute__((target("avx"))) static int Finalize(
+    const double* acc, const float fb[3], float* out)
+  {
+    return avx::FinalizeBatch(acc, fb, out);
+  }
+};
+#endif
+
+// A batch of triangles, one per lane, gives each one's scalar bits, whatever their mix:
+// well-shaped, needles and extreme scales (the precise path), degenerate; batches of 1 to N.
+template <typename K>
+void CheckBatchesGiveTheScalarBits()
+{
+  ASSERT_TRUE(K::Available()) << K::Name();
+  constexpr int N = K::N;
   Rng rng;
   int mismatches = 0, lanes = 0, fallbacks = 0;
   for (int batch = 0; batch < 40000; ++batch)
   {
-    const int n = 1 + batch % 4;
-    Vec3<float> p[4][3];
-    __m128 l[4][3];
+    const int n = 1 + batch % N;
+    Vec3<float> p[N][3];
+    alignas(16) float stored[N][3][4]; // 4 readable floats per point
+    const float* rows[N][3];
     for (int i = 0; i < n; ++i)
     {
       for (auto& q : p[i])
@@ -364,86 +428,75 @@ TEST(NormalsCore, FourTrianglesAtOnceGiveTheScalarBits)
       fallbacks += kind >= 1 && kind <= 3 ? 1 : 0;
       for (int k = 0; k < 3; ++k)
       {
-        l[i][k] = _mm_set_ps(0.f, p[i][k].z, p[i][k].y, p[i][k].x);
+        stored[i][k][0] = p[i][k].x;
+        stored[i][k][1] = p[i][k].y;
+        stored[i][k][2] = p[i][k].z;
+        stored[i][k][3] = rng.Next(); // another point's coordinate: must not matter
+        rows[i][k] = stored[i][k];
       }
     }
     for (NormalWeighting w : kAll)
     {
-      __m128 v[4][3];
-      bool ok[4] = { false, false, false, false };
-      int emitted = 0;
-      auto keep = [&](int i, const __m128* c)
-      {
-        ++emitted;
-        ok[i] = c != nullptr;
-        for (int k = 0; c && k < 3; ++k)
-        {
-          v[i][k] = c[k];
-        }
-      };
-      switch (w)
-      {
-        case NormalWeighting::Uniform:
-          sse::TriangleCorners4<NormalWeighting::Uniform>(l, n, 0.5f, keep);
-          break;
-        case NormalWeighting::Area:
-          sse::TriangleCorners4<NormalWeighting::Area>(l, n, 0.5f, keep);
-          break;
-        case NormalWeighting::Angle:
-          sse::TriangleCorners4<NormalWeighting::Angle>(l, n, 0.5f, keep);
-          break;
-        case NormalWeighting::Max:
-          sse::TriangleCorners4<NormalWeighting::Max>(l, n, 0.5f, keep);
-          break;
-      }
-      ASSERT_EQ(emitted, n);
+      alignas(32) Corner got[N][3];
+      const int mask = K::Corners(w, rows, n, 0.5f, got);
+      ASSERT_EQ(mask >> n, 0);
+      const bool same = w == NormalWeighting::Uniform || w == NormalWeighting::Area;
       for (int i = 0; i < n; ++i)
       {
         Corner ref[3];
         const bool okRef = TriangleCorners(w, p[i][0], p[i][1], p[i][2], 0.5f, ref);
-        ASSERT_EQ(ok[i], okRef);
+        ASSERT_EQ((mask >> i) & 1, okRef ? 1 : 0);
         ++lanes;
         for (int k = 0; okRef && k < 3; ++k)
         {
-          alignas(16) float got[4];
-          _mm_store_ps(got, v[i][k]);
-          mismatches += !SameBits(got[0], ref[k].x) + !SameBits(got[1], ref[k].y) +
-            !SameBits(got[2], ref[k].z) + !SameBits(got[3], ref[k].l1);
+          const Corner& c = got[i][same ? 0 : k];
+          mismatches += !SameBits(c.x, ref[k].x) + !SameBits(c.y, ref[k].y) +
+            !SameBits(c.z, ref[k].z) + !SameBits(c.l1, ref[k].l1);
         }
       }
     }
   }
-  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(mismatches, 0) << K::Name();
   EXPECT_GT(lanes, 100000);
   EXPECT_GT(fallbacks, 10000);
 }
 
-TEST(NormalsCore, SSEFinalizeGivesTheScalarBits)
+// N sums (doubles, rounded to float as the scalar path does) finalized at once give the scalar
+// bits, the same fallbacks, and finite output, over huge, tiny, cancelling and empty sums.
+template <typename K>
+void CheckFinalizeGivesTheScalarBits()
 {
+  ASSERT_TRUE(K::Available()) << K::Name();
+  constexpr int N = K::N;
   Rng rng;
   const float fb[3] = { 0.f, 0.6f, 0.8f };
   int mismatches = 0, fallbacks = 0, fallbacksS = 0;
   for (int i = 0; i < 100000; ++i)
   {
-    alignas(16) float acc[16];
-    for (int k = 0; k < 4; ++k)
+    alignas(32) double acc[4 * N];
+    for (int k = 0; k < N; ++k)
     {
-      const float scale = (k == 1) ? 1e-30f : (k == 2 ? 1e30f : 1.0f);
-      acc[4 * k] = rng.Next() * scale;
-      acc[4 * k + 1] = rng.Next() * scale;
+      const double scale = (k % 4 == 1) ? 1e-30 : (k % 4 == 2 ? 1e30 : 1.0);
+      // Doubles between floats: the rounding to float is part of what is compared.
+      const double jitter = 1.0 + 1e-9 * rng.Next();
+      acc[4 * k] = rng.Next() * scale * jitter;
+      acc[4 * k + 1] = rng.Next() * scale * jitter;
       acc[4 * k + 2] = rng.Next() * scale;
-      acc[4 * k + 3] = (i % 7 == 0) ? 0.0f : std::fabs(rng.Next()) * scale * ((i % 3) ? 3.f : 1e7f);
+      acc[4 * k + 3] =
+        ((i + k) % 7 == 0) ? 0.0 : std::fabs(rng.Next()) * scale * ((i % 3) ? 3. : 1e7);
     }
     if (i % 11 == 0)
     {
-      acc[0] = acc[1] = acc[2] = 0.0f;
+      acc[0] = acc[1] = acc[2] = 0.0;
     }
-    alignas(16) float out[12];
-    fallbacksS += sse::FinalizeNormals4(acc, fb, out);
-    for (int k = 0; k < 4; ++k)
+    float out[3 * N];
+    fallbacksS += K::Finalize(acc, fb, out);
+    for (int k = 0; k < N; ++k)
     {
+      const float sum[3] = { static_cast<float>(acc[4 * k]), static_cast<float>(acc[4 * k + 1]),
+        static_cast<float>(acc[4 * k + 2]) };
       float ref[3];
-      fallbacks += FinalizeNormal(acc + 4 * k, acc[4 * k + 3], fb, ref) ? 0 : 1;
+      fallbacks += FinalizeNormal(sum, static_cast<float>(acc[4 * k + 3]), fb, ref) ? 0 : 1;
       for (int j = 0; j < 3; ++j)
       {
         mismatches += !SameBits(out[3 * k + j], ref[j]);
@@ -451,8 +504,31 @@ TEST(NormalsCore, SSEFinalizeGivesTheScalarBits)
       }
     }
   }
-  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(mismatches, 0) << K::Name();
   EXPECT_EQ(fallbacks, fallbacksS);
   EXPECT_GT(fallbacks, 0);
 }
+} // namespace
+
+TEST(NormalsCore, SSEBatchesGiveTheScalarBits)
+{
+  CheckBatchesGiveTheScalarBits<SSEKernels>();
+}
+TEST(NormalsCore, SSEFinalizeGivesTheScalarBits)
+{
+  CheckFinalizeGivesTheScalarBits<SSEKernels>();
+}
+#if VTKSHADING_CORE_AVX
+// The AVX kernels run only where the CPU has AVX; there the same checks must hold. (Every
+// x86-64 machine this project builds and tests on has AVX; a test that could not run would
+// fail here rather than pass.)
+TEST(NormalsCore, AVXBatchesGiveTheScalarBits)
+{
+  CheckBatchesGiveTheScalarBits<AVXKernels>();
+}
+TEST(NormalsCore, AVXFinalizeGivesTheScalarBits)
+{
+  CheckFinalizeGivesTheScalarBits<AVXKernels>();
+}
+#endif
 #endif

@@ -19,9 +19,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <sstream>
+#include <string>
 
 using namespace vtkShadingTest;
 using namespace vtkShadingExamples;
@@ -185,6 +187,68 @@ TEST(VertexNormals, BitwiseIdenticalForAnyThreadCountAndPointOrder)
     EXPECT_EQ(mismatches, 0) << vtkVertexNormals::GetWeightingAsString(w);
   }
   vtkSMPTools::Initialize(0);
+}
+
+// The kernels of every instruction set give the same bits: AVX where the CPU has it, and SSE2
+// (VTKSHADING_NORMALS_SIMD=sse2), on meshes with locality, without it (renumbered points), and
+// with needles, degenerate faces and far-off coordinates among well-shaped triangles (the
+// precise path inside batches).
+TEST(VertexNormals, InstructionSetsGiveTheSameBits)
+{
+  const char* asked = std::getenv("VTKSHADING_NORMALS_SIMD"); // set when ctest runs ...SSE2
+  const std::string restore = asked ? asked : "";
+  unsetenv("VTKSHADING_NORMALS_SIMD");
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  EXPECT_STREQ(
+    vtkVertexNormals::GetKernelInstructionSet(), __builtin_cpu_supports("avx") ? "AVX" : "SSE2");
+#endif
+  AnalyticMesh m = Sphere(300, 152, 0.2);
+  auto hard = vtkSmartPointer<vtkPolyData>::New();
+  hard->DeepCopy(m.Mesh);
+  vtkPoints* pts = hard->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    if (i % 97 == 5)
+    {
+      pts->GetPoint(i + 1, p); // a degenerate face or two
+    }
+    else if (i % 89 == 7)
+    {
+      double q[3];
+      pts->GetPoint(i + 1, q);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = q[k] + 1e-5 * (p[k] - q[k]); // needles
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] += 1e4; // far from the origin: float cancellation in the edges
+    }
+    pts->SetPoint(i, p);
+  }
+  vtkSmartPointer<vtkPolyData> meshes[] = { m.Mesh, PermutePoints(m.Mesh), hard };
+  for (vtkPolyData* mesh : meshes)
+  {
+    for (int w : kWeightings)
+    {
+      auto fast = RunFilter(mesh, w);
+      setenv("VTKSHADING_NORMALS_SIMD", "sse2", 1);
+      EXPECT_STREQ(vtkVertexNormals::GetKernelInstructionSet(), "SSE2");
+      auto base = RunFilter(mesh, w);
+      unsetenv("VTKSHADING_NORMALS_SIMD");
+      EXPECT_TRUE(
+        BitwiseEqual(fast->GetPointData()->GetNormals(), base->GetPointData()->GetNormals()))
+        << vtkVertexNormals::GetWeightingAsString(w) << " on a mesh of " << mesh->GetNumberOfPolys()
+        << " triangles";
+    }
+  }
+  if (!restore.empty())
+  {
+    setenv("VTKSHADING_NORMALS_SIMD", restore.c_str(), 1);
+  }
 }
 
 TEST(VertexNormals, PolygonsUseNewellNormals)
