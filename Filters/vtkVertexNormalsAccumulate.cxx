@@ -148,9 +148,11 @@ struct BlockWorker
     return i < this->LastPoint ? _mm_loadu_ps(p) : _mm_loadu_ps(this->LastRow);
   }
 
-  // Float points: AVX's eight triangles per batch where the CPU has it; otherwise SSE2's four
-  // per batch for Angle, whose arctangents' latency dominates, and one at a time for the other
-  // weightings (measured: batching them four at a time cost Area, Uniform and Max 10 to 15 %).
+  // Float points: batches of triangles (eight with AVX where the CPU has it, else four with
+  // SSE2) for the chunks inside the block, whose ids go straight to the batches, and for Angle,
+  // whose arctangents' latency dominates; one triangle at a time otherwise (measured on a
+  // sphere with randomly renumbered points: batches gathered one triangle at a time cost Area
+  // and Max 20 to 30 %).
   template <bool Prefetch, typename TIdT>
   void TrianglesSSE(
     const TriangleRange<TIdT>& tris, const BlockSums& block, vtkIdType& degenerate) const
@@ -159,16 +161,16 @@ struct BlockWorker
     double* a = &block.Acc->X;
     const vtkShadingCore::BlockTriangles blk{ pts, this->LastRow, this->LastPoint, tris.SafeLoads,
       block.Begin, block.Size, a, this->Scale };
+    if (W == NormalWeighting::Angle || tris.Interior)
+    {
 #if VTKSHADING_CORE_AVX
-    if (this->UseAVX)
-    {
-      degenerate += vtkShadingCore::avx::AccumulateTriangles<W, Prefetch>(
-        tris.Conn, tris.Begin, tris.End, tris.Interior, blk);
-      return;
-    }
+      if (this->UseAVX)
+      {
+        degenerate += vtkShadingCore::avx::AccumulateTriangles<W, Prefetch>(
+          tris.Conn, tris.Begin, tris.End, tris.Interior, blk);
+        return;
+      }
 #endif
-    if (W == NormalWeighting::Angle)
-    {
       degenerate += vtkShadingCore::sse::AccumulateTriangles<W, Prefetch>(
         tris.Conn, tris.Begin, tris.End, tris.Interior, blk);
       return;
