@@ -19,6 +19,9 @@
  * over the rounds and its min..max. Once for the 4.49 M-triangle sphere and as a size sweep over
  * vtkSphereSource resolutions 6, 12, 24, ..., 768 and 1500 (48 to 4.49 M triangles).
  *
+ * The header names the kernels vtkVertexNormals runs (AVX where the CPU has it);
+ * VTKSHADING_NORMALS_SIMD=sse2 measures the SSE2 baseline instead.
+ *
  * Usage: vtkshading-bench-normals [--quick] [--reps N] [--threads N] [--rounds N]
  *                                 [--sweep-only] [--no-sweep]
  */
@@ -160,13 +163,19 @@ RatioStats InterleavedRatios(vtkPolyData* mesh, int rounds)
   const int batch = std::max(1, std::min(2000, static_cast<int>(2.0 / std::max(once, 1e-4))));
   std::vector<std::vector<double>> ratios(n), base;
   std::vector<double> baseMs;
-  for (int r = 0; r < rounds; ++r)
+  // Round -1 warms every contender up and is not counted (measured: its first batches ran at
+  // 0.4 to 0.5 of the later rounds' speed, A/A included).
+  for (int r = -1; r < rounds; ++r)
   {
     std::vector<double> t(n);
     for (size_t k = 0; k < n; ++k)
     {
-      const size_t i = (k + static_cast<size_t>(r)) % n; // rotate who goes first
+      const size_t i = (k + static_cast<size_t>(r + 1)) % n; // rotate who goes first
       t[i] = BatchMs(c[i].Filter, batch);
+    }
+    if (r < 0)
+    {
+      continue;
     }
     baseMs.push_back(t[0]);
     for (size_t i = 1; i < n; ++i)
@@ -322,8 +331,9 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
-  std::printf("vtkshading-bench-normals (SMP backend %s, %s)\n", vtkSMPTools::GetBackend(),
-    vtkShadingExamples::CPUModel().c_str());
+  std::printf("vtkshading-bench-normals (SMP backend %s, %s, vtkVertexNormals kernels %s)\n",
+    vtkSMPTools::GetBackend(), vtkShadingExamples::CPUModel().c_str(),
+    vtkVertexNormals::GetKernelInstructionSet());
   if (quick)
   {
     rounds = std::min(rounds, 3);
