@@ -336,21 +336,10 @@ struct SSEKernels
   static constexpr int N = sse::kLanes;
   static const char* Name() { return "SSE2"; }
   static bool Available() { return true; }
-  static int Corners(NormalWeighting w, const float* rows[][3], int n, float scale, Corner out[][3])
+  template <NormalWeighting W>
+  static int Corners(const float* rows[][3], int n, float scale, Corner out[][3])
   {
-    auto row = [&](int i, int k) { return rows[i][k]; };
-    switch (w)
-    {
-      case NormalWeighting::Uniform:
-        return sse::TriangleCornersBatch<NormalWeighting::Uniform>(row, n, scale, out);
-      case NormalWeighting::Area:
-        return sse::TriangleCornersBatch<NormalWeighting::Area>(row, n, scale, out);
-      case NormalWeighting::Angle:
-        return sse::TriangleCornersBatch<NormalWeighting::Angle>(row, n, scale, out);
-      case NormalWeighting::Max:
-        return sse::TriangleCornersBatch<NormalWeighting::Max>(row, n, scale, out);
-    }
-    return 0;
+    return sse::TriangleCornersBatch<W>([&](int i, int k) { return rows[i][k]; }, n, scale, out);
   }
   static int Finalize(const double* acc, const float fb[3], float* out)
   {
@@ -363,22 +352,11 @@ struct AVXKernels
   static constexpr int N = avx::kLanes;
   static const char* Name() { return "AVX"; }
   static bool Available() { return HasAVX(); }
+  template <NormalWeighting W>
   __attribute__((target("avx"))) static int Corners(
-    NormalWeighting w, const float* rows[][3], int n, float scale, Corner out[][3])
+    const float* rows[][3], int n, float scale, Corner out[][3])
   {
-    auto row = [&](int i, int k) { return rows[i][k]; };
-    switch (w)
-    {
-      case NormalWeighting::Uniform:
-        return avx::TriangleCornersBatch<NormalWeighting::Uniform>(row, n, scale, out);
-      case NormalWeighting::Area:
-        return avx::TriangleCornersBatch<NormalWeighting::Area>(row, n, scale, out);
-      case NormalWeighting::Angle:
-        return avx::TriangleCornersBatch<NormalWeighting::Angle>(row, n, scale, out);
-      case NormalWeighting::Max:
-        return avx::TriangleCornersBatch<NormalWeighting::Max>(row, n, scale, out);
-    }
-    return 0;
+    return avx::TriangleCornersBatch<W>([&](int i, int k) { return rows[i][k]; }, n, scale, out);
   }
   __attribute__((target("avx"))) static int Finalize(
     const double* acc, const float fb[3], float* out)
@@ -387,6 +365,24 @@ struct AVXKernels
   }
 };
 #endif
+
+// K's batch kernel for weighting w.
+template <typename K>
+int BatchCorners(NormalWeighting w, const float* rows[][3], int n, float scale, Corner out[][3])
+{
+  switch (w)
+  {
+    case NormalWeighting::Uniform:
+      return K::template Corners<NormalWeighting::Uniform>(rows, n, scale, out);
+    case NormalWeighting::Area:
+      return K::template Corners<NormalWeighting::Area>(rows, n, scale, out);
+    case NormalWeighting::Angle:
+      return K::template Corners<NormalWeighting::Angle>(rows, n, scale, out);
+    case NormalWeighting::Max:
+      return K::template Corners<NormalWeighting::Max>(rows, n, scale, out);
+  }
+  return 0;
+}
 
 // A batch of triangles, one per lane, gives each one's scalar bits, whatever their mix:
 // well-shaped, needles and extreme scales (the precise path), degenerate; batches of 1 to N.
@@ -438,7 +434,7 @@ void CheckBatchesGiveTheScalarBits()
     for (NormalWeighting w : kAll)
     {
       alignas(32) Corner got[N][3];
-      const int mask = K::Corners(w, rows, n, 0.5f, got);
+      const int mask = BatchCorners<K>(w, rows, n, 0.5f, got);
       ASSERT_EQ(mask >> n, 0);
       const bool same = w == NormalWeighting::Uniform || w == NormalWeighting::Area;
       for (int i = 0; i < n; ++i)
