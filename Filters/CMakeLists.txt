@@ -1,8 +1,8 @@
 # vtkShading::Filters (described by Filters/vtk.module).
 
 # The VTK-free core of the filter (TTK's base-library habit): the face and vertex-normal weights,
-# header-only, standard library and SSE intrinsics alone. A target that links no VTK: whatever
-# includes only it (Testing/Cxx/TestNormalsCore.cxx) proves the header needs no VTK.
+# header-only, standard library and SSE2 and AVX intrinsics alone. A target that links no VTK:
+# whatever includes only it (Testing/Cxx/TestNormalsCore.cxx) proves the header needs no VTK.
 add_library(vtkShadingNormalsCore INTERFACE)
 target_include_directories(vtkShadingNormalsCore INTERFACE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
